@@ -10,3 +10,4 @@ pub mod lubricant;
 pub mod oscillator;
 pub mod reynolds;
 pub mod short_bearing;
+pub mod skirt;
