@@ -8,6 +8,7 @@ pub mod finite_bearing;
 pub mod journal_orbit;
 pub mod lubricant;
 pub mod oscillator;
+pub mod piston_dynamics;
 pub mod reynolds;
 pub mod short_bearing;
 pub mod skirt;

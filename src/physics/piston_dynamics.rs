@@ -1,0 +1,888 @@
+//! Piston secondary motion: the lateral translation and tilt of the piston in its clearance,
+//! driven by the primary (crank–slider) motion and carried by any skirt film.
+//!
+//! Two degrees of freedom as in Zhu et al. (1992, "A numerical analysis for piston skirts in
+//! mixed lubrication", ASME J. Tribol. 114): the lateral positions e_t, e_b of the skirt's top
+//! and bottom edges. Internally q = (y, β): y the lateral displacement of the piston axis at the
+//! pin height, β = (e_t − e_b)/L the tilt, so that (a: skirt top to pin axis, L: skirt length)
+//!   e_t = y + a β,   e_b = y − (L − a) β.
+//! Symbols (lateral offsets from the piston axis, + thrust): e_p pin offset, c_g centre-of-mass
+//! offset, ζ_g height of the centre of mass above the pin axis (= a − b, b the skirt top to the
+//! centre of mass); y_G = c_g − e_p the centre of mass relative to the pin. m_p piston, m_n pin,
+//! I_G the piston's inertia about its centre of mass; φ the con-rod angle (+ small end to
+//! thrust), z̈ the primary acceleration, F_g = −(p − p_cc) A the gas force, g gravity along −z.
+//!
+//! The con-rod is a two-force member at the pin (Zhu et al. 1992, eq. 1–4; the CRF450R and
+//! gasoline-skirt papers follow them): its force C along the rod gives the pin Q = C (sin φ, cos φ).
+//! Small angles. Newton for piston plus pin along z fixes C:
+//!   C cos φ = −F_ax − m_p y_G β̈,   F_ax = F_g + F_f − (m_p + m_n)(z̈ + g),
+//! with F_f the skirt friction. Lateral, piston plus pin (the pin moves with y):
+//!   (m_p + m_n) ÿ + m_p ζ_g β̈ = F_s + Q_y,   Q_y = C sin φ = −tan φ (F_ax + m_p y_G β̈),
+//! and the piston's moment about the pin axis (the pin force has none; the gas force acts on the
+//! piston axis, e_p from the pin; the skirt moment M_s includes the friction moment):
+//!   I_P β̈ + m_p ζ_g ÿ = M_s + e_p F_g + m_p y_G (z̈ + g),   I_P = I_G + m_p (ζ_g² + y_G²).
+//! Moments are positive in the sense of increasing β (src/physics/skirt.rs). So
+//!   M q̈ = G(q, q̇),  M = [[m_p + m_n, m_p (ζ_g + tan φ y_G)], [m_p ζ_g, I_P]],
+//!   G = (F_s − tan φ F_ax, M_s + e_p F_g + m_p y_G (z̈ + g)).
+//! The skirt loads depend on the position relative to the liner; the liner is either moved by
+//! inputs only or, with liner_mass > 0, also by its own mass–spring–damper driven by the film's
+//! reaction (the liner-vibration paper): m_l ẍ_l + c_l ẋ_l + k_l x_l = −F_s.
+//!
+//! Integration: the film's damping grows as h⁻³ as the film thins (slap), so the system is stiff.
+//! Each step is backward Euler (L-stable), solved by Newton for the new velocities with the
+//! film's damping and a finite-difference stiffness (x = x_n + d v, Jacobian M + d C + d² K),
+//! and is taken twice — once with h and once as two steps of h/2. Their difference estimates
+//! the local error of the half-step result (Richardson; the error of backward Euler is O(h²)
+//! per step), and the extrapolation 2 x_{h/2} − x_h, second order and still L-stable
+//! (Hairer & Wanner, Solving ODEs II, §IV.9, the implicit Euler extrapolation T₂₂), is kept.
+//! A step is accepted when the estimate is within `tolerance` in position (m, at the skirt
+//! edges) and `tolerance / max_step` in velocity, and the next step is h·min(2, 0.9/√err).
+
+use super::skirt::{SkirtFilmModel, SkirtLoads, SkirtOperating, SkirtPosition};
+use nalgebra::{Matrix3, Vector3};
+
+/// Piston and pin: geometry and mass properties. SI units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Piston {
+    /// L
+    pub skirt_length: f64,
+    /// a: from the skirt top down to the pin axis.
+    pub pin_below_top: f64,
+    /// e_p: pin axis from the piston axis, + thrust.
+    pub pin_offset: f64,
+    /// c_g: centre of mass from the piston axis, + thrust.
+    pub cog_offset: f64,
+    /// ζ_g: centre of mass above the pin axis.
+    pub cog_above_pin: f64,
+    /// m_p (without the pin).
+    pub piston_mass: f64,
+    /// m_n
+    pub pin_mass: f64,
+    /// I_G about the centre of mass, axis parallel to the pin.
+    pub piston_inertia: f64,
+    /// Bore (for the gas force).
+    pub bore: f64,
+    /// g along −z.
+    pub gravity: f64,
+}
+
+/// The built-in liner mass–spring–damper (mass 0: none).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Liner {
+    pub mass: f64,
+    pub stiffness: f64,
+    pub damping: f64,
+}
+
+/// The integrator's settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integration {
+    /// Local error allowed per step at the skirt edges (m).
+    pub tolerance: f64,
+    /// Largest internal step (s).
+    pub max_step: f64,
+    /// Below this step the motion is declared unresolvable (s).
+    pub min_step: f64,
+    /// Fixed steps of max_step without error control (for order studies).
+    pub fixed: bool,
+}
+
+/// The inputs held over a step: primary motion, gas, liner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Primary {
+    pub piston_velocity: f64,
+    pub piston_acceleration: f64,
+    pub conrod_angle: f64,
+    /// Absolute cylinder pressure (Pa).
+    pub cylinder_pressure: f64,
+    /// Pressure under the piston (Pa).
+    pub crankcase_pressure: f64,
+    /// Lateral liner displacement and velocity from outside (+ thrust).
+    pub liner_displacement: f64,
+    pub liner_velocity: f64,
+    /// K
+    pub liner_temperature: f64,
+}
+
+/// State: piston (y, β), the built-in liner x_l, their rates; and the step the error control
+/// proposes next.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SecondaryState {
+    pub position: [f64; 3],
+    pub velocity: [f64; 3],
+    pub next_step: f64,
+}
+
+/// What the model reports at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SecondaryOutputs {
+    pub loads: SkirtLoads,
+    /// Skirt edges relative to the liner (m).
+    pub eccentricity_top: f64,
+    pub eccentricity_bottom: f64,
+    pub tilt: f64,
+    /// Lateral velocity of the piston axis at the pin, relative to the liner (m/s).
+    pub lateral_velocity: f64,
+    /// Kinetic energy of the secondary motion relative to the liner (J).
+    pub slap_energy: f64,
+    /// Lateral force of the skirt on the liner (+ thrust, N).
+    pub liner_force: f64,
+    /// Lateral force of the con-rod on the pin, Q_y, at the state's accelerations (N).
+    pub side_force: f64,
+    /// Built-in liner displacement (m).
+    pub liner_displacement: f64,
+}
+
+/// Statistics of one `advance`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    pub accepted: usize,
+    pub rejected: usize,
+    pub film_evaluations: usize,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SecondaryMotion {
+    pub piston: Piston,
+    pub liner: Liner,
+    pub integration: Integration,
+}
+
+fn finite_non_negative(name: &str, v: f64) -> Result<(), String> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} must be finite and >= 0, got {v}"))
+    }
+}
+
+fn finite_positive(name: &str, v: f64) -> Result<(), String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} must be finite and > 0, got {v}"))
+    }
+}
+
+impl Primary {
+    fn validate(&self) -> Result<(), String> {
+        let all = [
+            ("piston_velocity", self.piston_velocity),
+            ("piston_acceleration", self.piston_acceleration),
+            ("conrod_angle", self.conrod_angle),
+            ("cylinder_pressure", self.cylinder_pressure),
+            ("liner_displacement", self.liner_displacement),
+            ("liner_velocity", self.liner_velocity),
+        ];
+        for (name, v) in all {
+            if !v.is_finite() {
+                return Err(format!("input {name} is not finite ({v})"));
+            }
+        }
+        if self.conrod_angle.abs() >= 1.2 {
+            return Err(format!("conrod_angle = {} rad is not a con-rod angle (|φ| < 1.2 rad)", self.conrod_angle));
+        }
+        finite_positive("liner temperature", self.liner_temperature)
+    }
+}
+
+/// One implicit stage x = Q0 + d v, M (v − V0) = d G(x, v): its solution and the loads there.
+struct Stage {
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    loads: SkirtLoads,
+}
+
+impl SecondaryMotion {
+    pub fn validate(&self) -> Result<(), String> {
+        let p = &self.piston;
+        finite_positive("skirt_length", p.skirt_length)?;
+        finite_positive("bore", p.bore)?;
+        if !(p.pin_below_top.is_finite() && (0.0..=p.skirt_length).contains(&p.pin_below_top)) {
+            return Err(format!(
+                "the pin axis must lie along the skirt: 0 <= pin_below_top = {} <= skirt_length = {}",
+                p.pin_below_top, p.skirt_length
+            ));
+        }
+        for (name, v) in [("pin_offset", p.pin_offset), ("cog_offset", p.cog_offset), ("cog_above_pin", p.cog_above_pin)] {
+            if !v.is_finite() {
+                return Err(format!("{name} must be finite, got {v}"));
+            }
+            if v.abs() > p.bore {
+                return Err(format!("{name} = {v} m lies outside the piston (bore {} m)", p.bore));
+            }
+        }
+        finite_positive("piston_mass", p.piston_mass)?;
+        finite_non_negative("pin_mass", p.pin_mass)?;
+        finite_positive("piston_inertia", p.piston_inertia)?;
+        finite_non_negative("gravity", p.gravity)?;
+        finite_non_negative("liner_mass", self.liner.mass)?;
+        finite_non_negative("liner_stiffness", self.liner.stiffness)?;
+        finite_non_negative("liner_damping", self.liner.damping)?;
+        if self.liner.mass > 0.0 && self.liner.stiffness == 0.0 {
+            return Err("a liner with mass needs liner_stiffness > 0 to stay in the engine".into());
+        }
+        let i = &self.integration;
+        finite_positive("tolerance", i.tolerance)?;
+        finite_positive("max_step", i.max_step)?;
+        finite_positive("min_step", i.min_step)?;
+        if i.min_step > i.max_step {
+            return Err(format!("min_step = {} exceeds max_step = {}", i.min_step, i.max_step));
+        }
+        Ok(())
+    }
+
+    /// The state at rest with the skirt edges at (e_t, e_b) from the liner axis.
+    pub fn state_at(&self, e_top: f64, e_bottom: f64) -> SecondaryState {
+        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        let beta = (e_top - e_bottom) / l;
+        SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step }
+    }
+
+    /// Skirt edges relative to the liner, from the piston and liner coordinates.
+    fn skirt(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary) -> SkirtPosition {
+        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        let (xl, vl) = (x[2] + p.liner_displacement, v[2] + p.liner_velocity);
+        SkirtPosition {
+            e_top: x[0] + a * x[1] - xl,
+            e_bottom: x[0] - (l - a) * x[1] - xl,
+            v_top: v[0] + a * v[1] - vl,
+            v_bottom: v[0] - (l - a) * v[1] - vl,
+        }
+    }
+
+    fn operating(&self, p: &Primary) -> SkirtOperating {
+        SkirtOperating {
+            sliding_speed: p.piston_velocity,
+            liner_temperature: p.liner_temperature,
+            cylinder_pressure: p.cylinder_pressure - p.crankcase_pressure,
+        }
+    }
+
+    fn gas_force(&self, p: &Primary) -> f64 {
+        -(p.cylinder_pressure - p.crankcase_pressure) * std::f64::consts::PI * self.piston.bore.powi(2) / 4.0
+    }
+
+    /// The mass matrix M (with the liner's row) for con-rod angle φ.
+    fn mass_matrix(&self, p: &Primary) -> Matrix3<f64> {
+        let s = &self.piston;
+        let yg = s.cog_offset - s.pin_offset;
+        let zg = s.cog_above_pin;
+        let ip = s.piston_inertia + s.piston_mass * (zg * zg + yg * yg);
+        let tan = p.conrod_angle.tan();
+        let liner = if self.liner.mass > 0.0 { self.liner.mass } else { 1.0 };
+        Matrix3::new(
+            s.piston_mass + s.pin_mass,
+            s.piston_mass * (zg + tan * yg),
+            0.0,
+            s.piston_mass * zg,
+            ip,
+            0.0,
+            0.0,
+            0.0,
+            liner,
+        )
+    }
+
+    /// The generalised forces G (liner row: −F_s − c_l ẋ_l − k_l x_l; 0 without a liner).
+    fn forces(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads) -> Vector3<f64> {
+        let s = &self.piston;
+        let yg = s.cog_offset - s.pin_offset;
+        let fg = self.gas_force(p);
+        let inertia = p.piston_acceleration + s.gravity;
+        let f_ax = fg + loads.friction_force - (s.piston_mass + s.pin_mass) * inertia;
+        let liner = if self.liner.mass > 0.0 { -loads.force - self.liner.damping * v[2] - self.liner.stiffness * x[2] } else { 0.0 };
+        Vector3::new(
+            loads.force - p.conrod_angle.tan() * f_ax,
+            loads.moment + s.pin_offset * fg + s.piston_mass * yg * inertia,
+            liner,
+        )
+    }
+
+    fn loads(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, count: &mut usize) -> Result<SkirtLoads, String> {
+        *count += 1;
+        let pos = self.skirt(x, v, p);
+        if ![pos.e_top, pos.e_bottom, pos.v_top, pos.v_bottom].iter().all(|q| q.is_finite()) {
+            return Err("the secondary motion is not finite".into());
+        }
+        let l = film.loads(&pos, &self.operating(p))?;
+        if ![l.force, l.moment, l.friction_force].iter().all(|q| q.is_finite()) {
+            return Err(format!("the skirt film returned non-finite loads at {pos:?}"));
+        }
+        Ok(l)
+    }
+
+    /// ∂(skirt edge positions)/∂(y, β, x_l): row 0 top, row 1 bottom.
+    fn edge_map(&self) -> [[f64; 3]; 2] {
+        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        [[1.0, a, -1.0], [1.0, -(l - a), -1.0]]
+    }
+
+    /// ∂G/∂v from the film's damping (the friction's velocity dependence is left to Newton).
+    fn damping_matrix(&self, loads: &SkirtLoads) -> Matrix3<f64> {
+        let e = self.edge_map();
+        let d = loads.damping;
+        let mut c = Matrix3::zeros();
+        for j in 0..3 {
+            let df = d[0][0] * e[0][j] + d[0][1] * e[1][j];
+            let dm = d[1][0] * e[0][j] + d[1][1] * e[1][j];
+            c[(0, j)] = df;
+            c[(1, j)] = dm;
+            if self.liner.mass > 0.0 {
+                c[(2, j)] = -df;
+            }
+        }
+        if self.liner.mass > 0.0 {
+            c[(2, 2)] -= self.liner.damping;
+        }
+        c
+    }
+
+    /// ∂G/∂x by one-sided differences in y and β (the liner column follows as −∂/∂y of the
+    /// film part, the film seeing y − x_l).
+    fn stiffness_matrix(
+        &self,
+        film: &mut dyn SkirtFilmModel,
+        x: &Vector3<f64>,
+        v: &Vector3<f64>,
+        p: &Primary,
+        g0: &Vector3<f64>,
+        loads: &SkirtLoads,
+        count: &mut usize,
+    ) -> Result<Matrix3<f64>, String> {
+        // The film's length scale is its thickness where it has one, else the displacement.
+        let pos = self.skirt(x, v, p);
+        let films = [loads.min_film_thrust, loads.min_film_antithrust];
+        let film_scale = films.iter().cloned().filter(|h| *h > 0.0).fold(f64::INFINITY, f64::min);
+        let length = if film_scale.is_finite() { film_scale } else { pos.e_top.abs().max(pos.e_bottom.abs()) };
+        let h = length.max(1e-8) * 1e-6;
+        let steps = [h, h / self.piston.skirt_length];
+        let mut k = Matrix3::zeros();
+        for (j, dx) in steps.iter().enumerate() {
+            let mut xp = *x;
+            xp[j] += dx;
+            let l = self.loads(film, &xp, v, p, count)?;
+            let g = self.forces(&xp, v, p, &l);
+            for i in 0..2 {
+                k[(i, j)] = (g[i] - g0[i]) / dx;
+            }
+            if self.liner.mass > 0.0 {
+                k[(2, j)] = (g[2] - g0[2]) / dx;
+            }
+        }
+        for i in 0..2 {
+            k[(i, 2)] = -k[(i, 0)];
+        }
+        if self.liner.mass > 0.0 {
+            k[(2, 2)] = -k[(2, 0)] - self.liner.stiffness;
+        }
+        Ok(k)
+    }
+
+    /// Solves x = Q0 + d v, M (v − V0) = d G(x, v) for v by Newton (the stiffness refreshed
+    /// when the iteration slows), starting from `guess`.
+    #[allow(clippy::too_many_arguments)]
+    fn stage(
+        &self,
+        film: &mut dyn SkirtFilmModel,
+        q0: &Vector3<f64>,
+        v0: &Vector3<f64>,
+        d: f64,
+        guess: &Vector3<f64>,
+        p: &Primary,
+        count: &mut usize,
+    ) -> Result<Stage, String> {
+        let m = self.mass_matrix(p);
+        let tol = self.integration.tolerance * 1e-3;
+        let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
+        let mut v = *guess;
+        if self.liner.mass == 0.0 {
+            v[2] = 0.0;
+        }
+        let mut jacobian: Option<Matrix3<f64>> = None;
+        let mut last_step = f64::INFINITY;
+        for _ in 0..40 {
+            let x = q0 + v * d;
+            let loads = self.loads(film, &x, &v, p, count)?;
+            let g = self.forces(&x, &v, p, &loads);
+            let residual = m * (v - v0) - g * d;
+            if jacobian.is_none() {
+                let k = self.stiffness_matrix(film, &x, &v, p, &g, &loads, count)?;
+                jacobian = Some(m - self.damping_matrix(&loads) * d - k * (d * d));
+            }
+            let mut jac = jacobian.expect("set above");
+            if self.liner.mass == 0.0 {
+                jac.set_row(2, &nalgebra::RowVector3::new(0.0, 0.0, 1.0));
+            }
+            let mut r = residual;
+            if self.liner.mass == 0.0 {
+                r[2] = 0.0;
+            }
+            let dv = jac.lu().solve(&r).ok_or("the secondary motion's Newton matrix is singular")?;
+            let size = (0..3).map(|i| (dv[i] * d * scale[i]).abs()).fold(0.0, f64::max);
+            // Step back along the Newton direction while the film refuses the trial point (a
+            // trial through the liner): at most ten halvings.
+            let mut lambda = 1.0;
+            let mut next = v - dv;
+            let mut ok = false;
+            for _ in 0..10 {
+                let xt = q0 + next * d;
+                let pos = self.skirt(&xt, &next, p);
+                if pos.e_top.is_finite() && pos.e_bottom.is_finite() {
+                    ok = true;
+                    break;
+                }
+                lambda *= 0.5;
+                next = v - dv * lambda;
+            }
+            if !ok {
+                return Err("the Newton step of the secondary motion is not finite".into());
+            }
+            v = next;
+            if size <= tol {
+                let x = q0 + v * d;
+                let loads = self.loads(film, &x, &v, p, count)?;
+                return Ok(Stage { position: x, velocity: v, loads });
+            }
+            if size > 0.5 * last_step {
+                jacobian = None; // slow contraction: refresh the stiffness
+            }
+            last_step = size;
+        }
+        Err("the implicit step of the secondary motion did not converge".into())
+    }
+
+    /// One backward-Euler step of h from (x, v).
+    fn euler(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, h: f64, p: &Primary, count: &mut usize) -> Result<Stage, String> {
+        self.stage(film, x, v, h, v, p, count)
+    }
+
+    /// Advances the state over `dt` with the inputs held; returns the loads at the end.
+    pub fn advance(
+        &self,
+        film: &mut dyn SkirtFilmModel,
+        state: &mut SecondaryState,
+        p: &Primary,
+        dt: f64,
+    ) -> Result<(SkirtLoads, StepReport), String> {
+        p.validate()?;
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(format!("the step must be finite and >= 0, got {dt}"));
+        }
+        let cfg = &self.integration;
+        let mut report = StepReport::default();
+        let mut x = Vector3::from(state.position);
+        let mut v = Vector3::from(state.velocity);
+        let mut t = 0.0;
+        let mut h = if cfg.fixed || !(state.next_step > 0.0) { cfg.max_step } else { state.next_step.min(cfg.max_step) };
+        let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
+        let mut last = None;
+        while t < dt * (1.0 - 1e-12) {
+            let step = h.min(dt - t);
+            let trial = (|| -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
+                let full = self.euler(film, &x, &v, step, p, &mut report.film_evaluations)?;
+                let half = self.euler(film, &x, &v, step / 2.0, p, &mut report.film_evaluations)?;
+                let second = self.stage(film, &half.position, &half.velocity, step / 2.0, &half.velocity, p, &mut report.film_evaluations)?;
+                let xe = second.position * 2.0 - full.position;
+                let ve = second.velocity * 2.0 - full.velocity;
+                let vel_tol = cfg.tolerance / cfg.max_step;
+                let mut err: f64 = 0.0;
+                for i in 0..3 {
+                    err = err.max((second.position[i] - full.position[i]).abs() * scale[i] / cfg.tolerance);
+                    err = err.max((second.velocity[i] - full.velocity[i]).abs() * scale[i] / vel_tol);
+                }
+                let loads = self.loads(film, &xe, &ve, p, &mut report.film_evaluations)?;
+                Ok((xe, ve, loads, err))
+            })();
+            match trial {
+                Ok((xe, ve, loads, err)) if cfg.fixed || err <= 1.0 => {
+                    film.accept();
+                    x = xe;
+                    v = ve;
+                    t += step;
+                    report.accepted += 1;
+                    last = Some(loads);
+                    if !cfg.fixed {
+                        let grow = if err > 0.0 { (0.9 / err.sqrt()).clamp(0.2, 2.0) } else { 2.0 };
+                        // A step cut short by the end of the interval does not shrink the next.
+                        h = if step < h && grow >= 1.0 { h } else { step * grow }.min(cfg.max_step);
+                    }
+                }
+                Ok((_, _, _, err)) => {
+                    report.rejected += 1;
+                    h = step * (0.9 / err.sqrt()).clamp(0.1, 0.5);
+                }
+                Err(e) => {
+                    if cfg.fixed {
+                        return Err(e);
+                    }
+                    report.rejected += 1;
+                    h = step * 0.25;
+                    if h < cfg.min_step {
+                        return Err(format!("the secondary motion cannot be resolved with steps above {} s: {e}", cfg.min_step));
+                    }
+                }
+            }
+            if h < cfg.min_step {
+                return Err(format!("the secondary motion needs steps below min_step = {} s", cfg.min_step));
+            }
+        }
+        state.position = x.into();
+        state.velocity = v.into();
+        state.next_step = h;
+        let loads = match last {
+            Some(l) => l,
+            None => self.loads(film, &x, &v, p, &mut report.film_evaluations)?,
+        };
+        Ok((loads, report))
+    }
+
+    /// The outputs at a state (loads given, or evaluated when `None`).
+    pub fn outputs(&self, film: &mut dyn SkirtFilmModel, state: &SecondaryState, p: &Primary, loads: Option<SkirtLoads>) -> Result<SecondaryOutputs, String> {
+        p.validate()?;
+        let x = Vector3::from(state.position);
+        let v = Vector3::from(state.velocity);
+        let loads = match loads {
+            Some(l) => l,
+            None => self.loads(film, &x, &v, p, &mut 0)?,
+        };
+        let pos = self.skirt(&x, &v, p);
+        let s = &self.piston;
+        let yg = s.cog_offset - s.pin_offset;
+        let u = v[0] - v[2] - p.liner_velocity;
+        let w = v[1];
+        let slap = 0.5 * s.pin_mass * u * u
+            + 0.5 * s.piston_mass * ((u + s.cog_above_pin * w).powi(2) + (yg * w).powi(2))
+            + 0.5 * s.piston_inertia * w * w;
+        // Q_y at the accelerations of this state: M q̈ = G.
+        let m = self.mass_matrix(p);
+        let g = self.forces(&x, &v, p, &loads);
+        let acc = m.lu().solve(&g).unwrap_or_else(Vector3::zeros);
+        let f_ax = self.gas_force(p) + loads.friction_force - (s.piston_mass + s.pin_mass) * (p.piston_acceleration + s.gravity);
+        let side = -p.conrod_angle.tan() * (f_ax + s.piston_mass * yg * acc[1]);
+        Ok(SecondaryOutputs {
+            loads,
+            eccentricity_top: pos.e_top,
+            eccentricity_bottom: pos.e_bottom,
+            tilt: x[1],
+            lateral_velocity: u,
+            slap_energy: slap,
+            liner_force: -loads.force,
+            side_force: side,
+            liner_displacement: x[2],
+        })
+    }
+
+    /// The static side load and moment the piston puts on the skirt film at rest (ÿ = β̈ = 0):
+    /// the film must carry F_s = tan φ F_ax and M_s = −e_p F_g − m_p y_G (z̈ + g), friction aside.
+    pub fn static_load(&self, p: &Primary) -> (f64, f64) {
+        let s = &self.piston;
+        let fg = self.gas_force(p);
+        let inertia = p.piston_acceleration + s.gravity;
+        let f_ax = fg - (s.piston_mass + s.pin_mass) * inertia;
+        (p.conrod_angle.tan() * f_ax, -s.pin_offset * fg - s.piston_mass * (s.cog_offset - s.pin_offset) * inertia)
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// A test film: two lateral pads, at the skirt top and bottom edges, each a linear spring
+    /// and damper about the centred position, F = −k e − c v (no friction), with their moments
+    /// about the pin from the pad heights.
+    #[derive(Clone)]
+    pub struct SpringPads {
+        pub stiffness: f64,
+        pub damping: f64,
+        /// a and L − a: pad heights above and below the pin.
+        pub above: f64,
+        pub below: f64,
+    }
+
+    impl SkirtFilmModel for SpringPads {
+        fn loads(&mut self, x: &SkirtPosition, _op: &SkirtOperating) -> Result<SkirtLoads, String> {
+            let ft = -self.stiffness * x.e_top - self.damping * x.v_top;
+            let fb = -self.stiffness * x.e_bottom - self.damping * x.v_bottom;
+            let (a, b) = (self.above, self.below);
+            let c = self.damping;
+            Ok(SkirtLoads {
+                force: ft + fb,
+                hydrodynamic_force: ft + fb,
+                moment: ft * a - fb * b,
+                hydrodynamic_moment: ft * a - fb * b,
+                damping: [[-c, -c], [-c * a, c * b]],
+                ..SkirtLoads::default()
+            })
+        }
+    }
+
+    /// A pure squeeze film on the thrust side at both edges: each pad F = −C₀ v/h³ with
+    /// h = c − e (the squeeze film of a flat pad, F = µ L B³ ḣ/h³, lumped into C₀), pushing the
+    /// piston back as it approaches the liner; no stiffness, no friction.
+    #[derive(Clone)]
+    pub struct SqueezePads {
+        pub c0: f64,
+        pub clearance: f64,
+        pub above: f64,
+        pub below: f64,
+    }
+
+    impl SkirtFilmModel for SqueezePads {
+        fn loads(&mut self, x: &SkirtPosition, _op: &SkirtOperating) -> Result<SkirtLoads, String> {
+            let ht = self.clearance - x.e_top;
+            let hb = self.clearance - x.e_bottom;
+            if !(ht > 0.0 && hb > 0.0) {
+                return Err(format!("the skirt touches the liner (films {ht:e}, {hb:e} m)"));
+            }
+            let (ct, cb) = (self.c0 / ht.powi(3), self.c0 / hb.powi(3));
+            let (ft, fb) = (-ct * x.v_top, -cb * x.v_bottom);
+            let (a, b) = (self.above, self.below);
+            Ok(SkirtLoads {
+                force: ft + fb,
+                moment: ft * a - fb * b,
+                min_film_thrust: ht.min(hb),
+                damping: [[-ct, -cb], [-ct * a, cb * b]],
+                ..SkirtLoads::default()
+            })
+        }
+    }
+
+    pub fn piston() -> Piston {
+        Piston {
+            skirt_length: 0.03,
+            pin_below_top: 0.012,
+            pin_offset: 0.7e-3,
+            cog_offset: 0.13e-3,
+            cog_above_pin: 2e-3,
+            piston_mass: 0.19,
+            pin_mass: 0.074,
+            piston_inertia: 1.29e-4,
+            bore: 0.073,
+            gravity: 9.81,
+        }
+    }
+
+    fn primary(pressure: f64, angle: f64, accel: f64) -> Primary {
+        Primary {
+            piston_velocity: 5.0,
+            piston_acceleration: accel,
+            conrod_angle: angle,
+            cylinder_pressure: pressure,
+            crankcase_pressure: 1e5,
+            liner_displacement: 0.0,
+            liner_velocity: 0.0,
+            liner_temperature: 383.15,
+        }
+    }
+
+    fn motion(piston: Piston, tolerance: f64, max_step: f64) -> SecondaryMotion {
+        SecondaryMotion { piston, liner: Liner::default(), integration: Integration { tolerance, max_step, min_step: 1e-12, fixed: false } }
+    }
+
+    /// Quasi-static equilibrium with the spring pads, written independently: the pads carry
+    /// F_s = −k(e_t + e_b), M_s = −k(a e_t − b e_b); at rest F_s + S = 0 with S = −tan φ F_ax
+    /// the rod's lateral force, and M_s + M_ext = 0 — a 2×2 linear system, solved by Cramer.
+    #[test]
+    fn a_constant_side_load_settles_where_the_film_balances_it_and_the_moment_vanishes() {
+        let pis = piston();
+        let (a, b) = (pis.pin_below_top, pis.skirt_length - pis.pin_below_top);
+        let k = 2e7;
+        for (pressure, angle, accel) in [(30e5, 0.1, -2000.0), (60e5, -0.15, 1500.0), (1e5, 0.2, 3000.0)] {
+            let p = primary(pressure, angle, accel);
+            let m = motion(pis, 1e-10, 1e-4);
+            let mut film = SpringPads { stiffness: k, damping: 2e3, above: a, below: b };
+            let area = std::f64::consts::PI * pis.bore.powi(2) / 4.0;
+            let fg = -(pressure - 1e5) * area;
+            let f_ax = fg - (pis.piston_mass + pis.pin_mass) * (accel + 9.81);
+            let side = -angle.tan() * f_ax; // Q_y on the pin
+            let m_ext = pis.pin_offset * fg + pis.piston_mass * (pis.cog_offset - pis.pin_offset) * (accel + 9.81);
+            // k(e_t + e_b) = side, k(a e_t − b e_b) = m_ext.
+            let det = -k * k * b - k * k * a;
+            let et = (side * (-k * b) - k * m_ext) / det;
+            let eb = (k * m_ext - k * a * side) / det;
+            let mut s = m.state_at(0.0, 0.0);
+            for _ in 0..20 {
+                m.advance(&mut film, &mut s, &p, 5e-3).unwrap();
+            }
+            let o = m.outputs(&mut film, &s, &p, None).unwrap();
+            // Settled to 1e-6 of the displacement (the damping time m/c is 0.1 ms, 100 ms run).
+            let scale = et.abs().max(eb.abs());
+            assert!((o.eccentricity_top - et).abs() < 1e-6 * scale, "e_t {} vs {et}", o.eccentricity_top);
+            assert!((o.eccentricity_bottom - eb).abs() < 1e-6 * scale, "e_b {} vs {eb}", o.eccentricity_bottom);
+            // The balance itself, from the film's loads at the final state.
+            let (fs, ms) = m.static_load(&p);
+            assert!((o.loads.force - fs).abs() < 1e-6 * fs.abs().max(1.0), "F {} vs {fs}", o.loads.force);
+            assert!((o.loads.moment - ms).abs() < 1e-6 * ms.abs().max(1e-3), "M {} vs {ms}", o.loads.moment);
+            assert!(o.slap_energy < 1e-12, "at rest: {}", o.slap_energy);
+        }
+    }
+
+    /// y(t) of m ÿ + 2c ẏ + 2k y = S from rest (the two pads in parallel), closed form.
+    fn oscillator(m: f64, c: f64, k: f64, s: f64, t: f64) -> (f64, f64) {
+        let (wn, zeta) = ((k / m).sqrt(), c / (2.0 * (k * m).sqrt()));
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let y_inf = s / k;
+        let e = (-zeta * wn * t).exp();
+        let (sn, cs) = (wd * t).sin_cos();
+        let y = y_inf * (1.0 - e * (cs + zeta * wn / wd * sn));
+        let v = y_inf * e * (wn * wn / wd) * sn;
+        (y, v)
+    }
+
+    /// A symmetric piston (pin at mid-skirt, centre of mass on the pin, no offsets, no gravity)
+    /// under a constant rod force translates without tilt, a damped oscillator.
+    fn symmetric() -> Piston {
+        Piston { pin_below_top: 0.015, pin_offset: 0.0, cog_offset: 0.0, cog_above_pin: 0.0, gravity: 0.0, ..piston() }
+    }
+
+    #[test]
+    fn fixed_steps_converge_at_second_order_to_the_damped_oscillator() {
+        // k = 1e6 N/m per pad, c = 20 N·s/m: ω_n = 2.7e3 rad/s, ζ = 0.02 (lightly damped, so
+        // phase errors show). Errors at t = 5 ms with h = 10, 5, 2.5 µs fall by 4 per halving
+        // (between 3.6 and 4.4, the asymptotic range of a second-order method; measured 4.03,
+        // 4.01 in position, 3.70, 3.83 in velocity — at h = 20 µs, ω h = 0.05, the velocity
+        // ratio is still 3.3, before the asymptotic range).
+        let pis = symmetric();
+        let (k, c) = (1e6, 20.0);
+        let p = primary(20e5, 0.12, 0.0);
+        let m_total = pis.piston_mass + pis.pin_mass;
+        // The rod's push S = −(the film force at rest).
+        let side = -SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: 1.0, min_step: 1e-12, fixed: true } }.static_load(&p).0;
+        let (y_exact, v_exact) = oscillator(m_total, 2.0 * c, 2.0 * k, side, 5e-3);
+        let mut errors = Vec::new();
+        for h in [1e-5, 5e-6, 2.5e-6] {
+            let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } };
+            let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
+            let mut s = m.state_at(0.0, 0.0);
+            for _ in 0..50 {
+                m.advance(&mut film, &mut s, &p, 1e-4).unwrap();
+            }
+            assert!(s.position[1].abs() < 1e-15, "no tilt: {}", s.position[1]);
+            errors.push(((s.position[0] - y_exact).abs(), (s.velocity[0] - v_exact).abs()));
+        }
+        for w in errors.windows(2) {
+            let (ry, rv) = (w[0].0 / w[1].0, w[0].1 / w[1].1);
+            assert!((3.6..4.4).contains(&ry), "position error ratio {ry}: {errors:?}");
+            assert!((3.6..4.4).contains(&rv), "velocity error ratio {rv}: {errors:?}");
+        }
+        assert!(errors[2].0 < 1e-3 * (side / (2.0 * k)).abs(), "{errors:?}");
+    }
+
+    #[test]
+    fn the_error_control_keeps_the_oscillator_within_its_tolerance() {
+        // Adaptive: the global error after 5 ms (≈ 2 periods, ~ hundreds of steps) stays within
+        // 20 × the per-step tolerance, and tightening the tolerance 100× cuts the error ≥ 10×.
+        let pis = symmetric();
+        let (k, c) = (1e6, 20.0);
+        let p = primary(20e5, 0.12, 0.0);
+        let mut errs = Vec::new();
+        for tol in [1e-9, 1e-11] {
+            let m = motion(pis, tol, 1e-4);
+            let side = -m.static_load(&p).0;
+            let (y_exact, _) = oscillator(pis.piston_mass + pis.pin_mass, 2.0 * c, 2.0 * k, side, 5e-3);
+            let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
+            let mut s = m.state_at(0.0, 0.0);
+            for _ in 0..50 {
+                m.advance(&mut film, &mut s, &p, 1e-4).unwrap();
+            }
+            let e = (s.position[0] - y_exact).abs();
+            assert!(e < 20.0 * tol, "tol {tol}: error {e}");
+            errs.push(e);
+        }
+        assert!(errs[0] > 10.0 * errs[1], "{errs:?}");
+    }
+
+    #[test]
+    fn slap_into_a_squeeze_film_keeps_its_momentum_balance_down_to_sub_micron_films() {
+        // The symmetric piston driven onto squeeze pads 20 µm away by a constant rod force S.
+        // Each pad: C₀ v/h³ with ḣ = −v, so ∫ F dt = −(C₀/2)(1/h² − 1/h₀²) per pad, exactly;
+        // impulse–momentum for the pair: m v(t) = S t − C₀ (1/h² − 1/h₀²). The run brings the
+        // film from 20 µm to below 0.5 µm; the balance holds to 1e-4 of S t at every sample,
+        // and every film stays positive.
+        let pis = symmetric();
+        let p = primary(40e5, 0.15, 0.0);
+        let m = motion(pis, 1e-10, 1e-5);
+        let side = -m.static_load(&p).0; // the rod's push towards thrust
+        let clearance = 20e-6;
+        let c0 = 5e-12;
+        let mut film = SqueezePads { c0, clearance, above: 0.015, below: 0.015 };
+        let mut s = m.state_at(0.0, 0.0);
+        let mass = pis.piston_mass + pis.pin_mass;
+        let h0 = clearance;
+        let mut t = 0.0;
+        let mut min_film = f64::INFINITY;
+        for _ in 0..200 {
+            m.advance(&mut film, &mut s, &p, 1e-4).unwrap();
+            t += 1e-4;
+            let h = clearance - s.position[0];
+            assert!(h > 0.0);
+            min_film = min_film.min(h);
+            let balance = mass * s.velocity[0] - side * t + c0 * (1.0 / (h * h) - 1.0 / (h0 * h0));
+            assert!(balance.abs() < 1e-4 * (side * t).abs(), "t = {t}: residual {balance} N·s, h = {h:e}");
+        }
+        assert!(min_film < 0.5e-6, "film reached {min_film:e} m");
+        // Long after the transient the inertia is negligible: the massless closed form
+        // 1/h² = 1/h₀² + S t/C₀ (both pads) holds to 1e-3 in h.
+        let h = clearance - s.position[0];
+        let h_quasi = 1.0 / (1.0 / (h0 * h0) + side * t / c0).sqrt();
+        assert!((h - h_quasi).abs() < 1e-3 * h, "{h:e} vs {h_quasi:e}");
+    }
+
+    #[test]
+    fn the_liner_spring_carries_the_static_film_force() {
+        // A built-in liner on a spring k_l: at rest k_l x_l = −F_s (the film's reaction on the
+        // liner), and the skirt positions relative to the liner are those of a fixed liner.
+        // (Liner damping 2e4 N·s/m, ζ ≈ 0.8, so that 100 ms settle it to far below 1e-6.)
+        let pis = piston();
+        let (a, b) = (pis.pin_below_top, pis.skirt_length - pis.pin_below_top);
+        let p = primary(40e5, 0.1, -1000.0);
+        let mut m = motion(pis, 1e-11, 1e-4);
+        let fixed_film = SpringPads { stiffness: 2e7, damping: 2e3, above: a, below: b };
+        let mut film = fixed_film.clone();
+        let mut s = m.state_at(0.0, 0.0);
+        for _ in 0..20 {
+            m.advance(&mut film, &mut s, &p, 5e-3).unwrap();
+        }
+        let fixed = m.outputs(&mut film, &s, &p, None).unwrap();
+        m.liner = Liner { mass: 2.0, stiffness: 8e7, damping: 2e4 };
+        let mut film = fixed_film;
+        let mut s = m.state_at(0.0, 0.0);
+        for _ in 0..20 {
+            m.advance(&mut film, &mut s, &p, 5e-3).unwrap();
+        }
+        let o = m.outputs(&mut film, &s, &p, None).unwrap();
+        assert!((o.liner_displacement * 8e7 - o.liner_force).abs() < 1e-6 * o.liner_force.abs());
+        assert!((o.eccentricity_top - fixed.eccentricity_top).abs() < 1e-6 * fixed.eccentricity_top.abs());
+        assert!((o.eccentricity_bottom - fixed.eccentricity_bottom).abs() < 1e-6 * fixed.eccentricity_bottom.abs());
+    }
+
+    #[test]
+    fn bad_parameters_and_inputs_are_refused() {
+        let good = motion(piston(), 1e-9, 1e-5);
+        assert!(good.validate().is_ok());
+        let mut m = good;
+        m.piston.pin_below_top = 0.05;
+        assert!(m.validate().unwrap_err().contains("pin axis"));
+        let mut m = good;
+        m.piston.piston_mass = f64::NAN;
+        assert!(m.validate().unwrap_err().contains("piston_mass"));
+        let mut m = good;
+        m.liner = Liner { mass: 2.0, stiffness: 0.0, damping: 1.0 };
+        assert!(m.validate().unwrap_err().contains("liner_stiffness"));
+        let mut m = good;
+        m.integration.min_step = 1.0;
+        assert!(m.validate().unwrap_err().contains("min_step"));
+        let mut film = SpringPads { stiffness: 1e6, damping: 1.0, above: 0.012, below: 0.018 };
+        let mut s = good.state_at(0.0, 0.0);
+        let mut p = primary(1e5, 0.1, 0.0);
+        p.cylinder_pressure = f64::NAN;
+        assert!(good.advance(&mut film, &mut s, &p, 1e-4).unwrap_err().contains("cylinder_pressure"));
+        let p = primary(1e5, 2.0, 0.0);
+        assert!(good.advance(&mut film, &mut s, &p, 1e-4).unwrap_err().contains("conrod_angle"));
+        // A film that refuses every position is reported, not looped on.
+        let mut wall = SqueezePads { c0: 1e-15, clearance: -1e-6, above: 0.012, below: 0.018 };
+        let e = good.advance(&mut wall, &mut s, &primary(1e5, 0.1, 0.0), 1e-4).unwrap_err();
+        assert!(e.contains("cannot be resolved") || e.contains("touches"), "{e}");
+    }
+}
