@@ -1,6 +1,7 @@
 //! The physics of the conjunctions, free of FMI: each module reads like the equations of its source.
 
 pub mod bearing;
+pub mod contact;
 pub mod crank;
 pub mod crank_train;
 pub mod cylinder_pressure;
