@@ -90,6 +90,13 @@ pub mod vr {
     pub const KINETIC_ENERGY: u32 = 73;
     pub const POTENTIAL_ENERGY: u32 = 74;
     pub const EXTERNAL_WORK: u32 = 75;
+    // Inputs and outputs added for the engine systems, after the first table so that the value
+    // references above stay as they were.
+    pub const RING_FRICTION_FORCE: u32 = 76;
+    pub const BEARING1_FRICTION_TORQUE: u32 = 77;
+    pub const BEARING2_FRICTION_TORQUE: u32 = 78;
+    pub const CRANKPIN_FRICTION_TORQUE: u32 = 79;
+    pub const CRANKPIN_RELATIVE_SPEED: u32 = 80;
 }
 
 pub mod ivr {
@@ -105,7 +112,14 @@ pub mod svr {
 
 /// Outputs that depend directly on the friction inputs (through the crank acceleration and the
 /// piston's force balance); the rest follow from the state only.
-const FRICTION: &[u32] = &[vr::PISTON_FRICTION_FORCE, vr::BEARING_FRICTION_TORQUE];
+const FRICTION: &[u32] = &[
+    vr::PISTON_FRICTION_FORCE,
+    vr::BEARING_FRICTION_TORQUE,
+    vr::RING_FRICTION_FORCE,
+    vr::BEARING1_FRICTION_TORQUE,
+    vr::BEARING2_FRICTION_TORQUE,
+    vr::CRANKPIN_FRICTION_TORQUE,
+];
 const NONE: &[u32] = &[];
 
 static VARIABLES: &[Variable] = &[
@@ -190,6 +204,13 @@ static VARIABLES: &[Variable] = &[
     Variable::output(vr::KINETIC_ENERGY, "kinetic_energy").si("J").depends_on(NONE).describe("Kinetic energy of the crank train"),
     Variable::output(vr::POTENTIAL_ENERGY, "potential_energy").si("J").depends_on(NONE).describe("Potential energy of gravity"),
     Variable::output(vr::EXTERNAL_WORK, "external_work").si("J").depends_on(NONE).describe("Work done since the start by gas, friction, load and bearing forces"),
+    // An SSP input takes one connection, so each conjunction of an engine system has its own
+    // friction input; each is added to the sum inputs above.
+    Variable::input(vr::RING_FRICTION_FORCE, "ring_friction_force", 0.0).si("N").describe("Axial friction force of the ring pack on the piston (+z), added to piston_friction_force"),
+    Variable::input(vr::BEARING1_FRICTION_TORQUE, "bearing1_friction_torque", 0.0).si("N.m").describe("Friction torque of main bearing 1 on the crank, in the direction of rotation, added to bearing_friction_torque"),
+    Variable::input(vr::BEARING2_FRICTION_TORQUE, "bearing2_friction_torque", 0.0).si("N.m").describe("Friction torque of main bearing 2 on the crank, added to bearing_friction_torque"),
+    Variable::input(vr::CRANKPIN_FRICTION_TORQUE, "crankpin_friction_torque", 0.0).si("N.m").describe("Friction torque of the big-end bearing on the crank pin, added to bearing_friction_torque"),
+    Variable::output(vr::CRANKPIN_RELATIVE_SPEED, "crankpin_relative_speed").unit("rad/s", "rpm").depends_on(NONE).describe("Crank speed relative to the con-rod (the crank pin's journal speed in the con-rod frame)"),
 ];
 
 static INFO: ModelInfo = ModelInfo {
@@ -211,8 +232,11 @@ pub struct CrankTrainModel {
 
 fn feedback(v: &Values) -> Feedback {
     Feedback {
-        piston_friction_force: v.real(vr::PISTON_FRICTION_FORCE),
-        bearing_friction_torque: v.real(vr::BEARING_FRICTION_TORQUE),
+        piston_friction_force: v.real(vr::PISTON_FRICTION_FORCE) + v.real(vr::RING_FRICTION_FORCE),
+        bearing_friction_torque: v.real(vr::BEARING_FRICTION_TORQUE)
+            + v.real(vr::BEARING1_FRICTION_TORQUE)
+            + v.real(vr::BEARING2_FRICTION_TORQUE)
+            + v.real(vr::CRANKPIN_FRICTION_TORQUE),
         bearing_force: [
             [v.real(vr::BEARING1_FORCE_X), v.real(vr::BEARING1_FORCE_Y)],
             [v.real(vr::BEARING2_FORCE_X), v.real(vr::BEARING2_FORCE_Y)],
@@ -346,6 +370,7 @@ impl Model for CrankTrainModel {
             (vr::KINETIC_ENERGY, o.kinetic_energy),
             (vr::POTENTIAL_ENERGY, o.potential_energy),
             (vr::EXTERNAL_WORK, o.work),
+            (vr::CRANKPIN_RELATIVE_SPEED, o.crank_speed - o.conrod_angular_velocity),
         ];
         for (r, x) in outputs {
             v.set_real(r, x);
