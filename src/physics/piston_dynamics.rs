@@ -186,6 +186,12 @@ impl Primary {
     }
 }
 
+/// The film's ∂G/∂v and ∂G/∂x, shared by the Newton iterations of a step.
+struct Linearisation {
+    damping: Matrix3<f64>,
+    stiffness: Matrix3<f64>,
+}
+
 /// One implicit stage x = Q0 + d v, M (v − V0) = d G(x, v): its solution and the loads there.
 struct Stage {
     position: Vector3<f64>,
@@ -379,8 +385,15 @@ impl SecondaryMotion {
         Ok(k)
     }
 
-    /// Solves x = Q0 + d v, M (v − V0) = d G(x, v) for v by Newton (the stiffness refreshed
-    /// when the iteration slows), starting from `guess`.
+    /// The film's linearisation (∂G/∂v, ∂G/∂x) at a state.
+    fn linearise(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads, count: &mut usize) -> Result<Linearisation, String> {
+        let g = self.forces(x, v, p, loads);
+        Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, &g, loads, count)? })
+    }
+
+    /// Solves x = Q0 + d v, M (v − V0) = d G(x, v) for v by Newton, the Jacobian
+    /// M − d ∂G/∂v − d² ∂G/∂x taken from `lin` (shared by the stages of a step) and refreshed at
+    /// the current iterate when the iteration contracts slowly.
     #[allow(clippy::too_many_arguments)]
     fn stage(
         &self,
@@ -390,6 +403,7 @@ impl SecondaryMotion {
         d: f64,
         guess: &Vector3<f64>,
         p: &Primary,
+        lin: &mut Linearisation,
         count: &mut usize,
     ) -> Result<Stage, String> {
         let m = self.mass_matrix(p);
@@ -399,62 +413,79 @@ impl SecondaryMotion {
         if self.liner.mass == 0.0 {
             v[2] = 0.0;
         }
-        let mut jacobian: Option<Matrix3<f64>> = None;
-        let mut last_step = f64::INFINITY;
+        let mut last_size = f64::INFINITY;
+        let mut refresh = false;
         for _ in 0..40 {
             let x = q0 + v * d;
             let loads = self.loads(film, &x, &v, p, count)?;
-            let g = self.forces(&x, &v, p, &loads);
-            let residual = m * (v - v0) - g * d;
-            if jacobian.is_none() {
-                let k = self.stiffness_matrix(film, &x, &v, p, &g, &loads, count)?;
-                jacobian = Some(m - self.damping_matrix(&loads) * d - k * (d * d));
+            if refresh {
+                *lin = self.linearise(film, &x, &v, p, &loads, count)?;
+                refresh = false;
             }
-            let mut jac = jacobian.expect("set above");
+            let g = self.forces(&x, &v, p, &loads);
+            let mut r = m * (v - v0) - g * d;
+            let mut jac = m - lin.damping * d - lin.stiffness * (d * d);
             if self.liner.mass == 0.0 {
                 jac.set_row(2, &nalgebra::RowVector3::new(0.0, 0.0, 1.0));
-            }
-            let mut r = residual;
-            if self.liner.mass == 0.0 {
                 r[2] = 0.0;
             }
             let dv = jac.lu().solve(&r).ok_or("the secondary motion's Newton matrix is singular")?;
-            let size = (0..3).map(|i| (dv[i] * d * scale[i]).abs()).fold(0.0, f64::max);
-            // Step back along the Newton direction while the film refuses the trial point (a
-            // trial through the liner): at most ten halvings.
-            let mut lambda = 1.0;
-            let mut next = v - dv;
-            let mut ok = false;
-            for _ in 0..10 {
-                let xt = q0 + next * d;
-                let pos = self.skirt(&xt, &next, p);
-                if pos.e_top.is_finite() && pos.e_bottom.is_finite() {
-                    ok = true;
-                    break;
-                }
-                lambda *= 0.5;
-                next = v - dv * lambda;
-            }
-            if !ok {
+            if !dv.iter().all(|q| q.is_finite()) {
                 return Err("the Newton step of the secondary motion is not finite".into());
             }
-            v = next;
+            let size = (0..3).map(|i| (dv[i] * d * scale[i]).abs()).fold(0.0, f64::max);
+            v -= dv;
             if size <= tol {
                 let x = q0 + v * d;
                 let loads = self.loads(film, &x, &v, p, count)?;
                 return Ok(Stage { position: x, velocity: v, loads });
             }
-            if size > 0.5 * last_step {
-                jacobian = None; // slow contraction: refresh the stiffness
-            }
-            last_step = size;
+            refresh = size > 0.3 * last_size;
+            last_size = size;
         }
         Err("the implicit step of the secondary motion did not converge".into())
     }
 
-    /// One backward-Euler step of h from (x, v).
-    fn euler(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, h: f64, p: &Primary, count: &mut usize) -> Result<Stage, String> {
-        self.stage(film, x, v, h, v, p, count)
+    /// One step of h from (x, v): backward Euler over h and twice over h/2 (Newton from the
+    /// explicit predictor v + h a), the local extrapolation 2 x_{h/2} − x_h and the error
+    /// estimate |x_{h/2} − x_h| scaled by the tolerances; returns the loads at the new state.
+    #[allow(clippy::too_many_arguments)]
+    fn richardson(
+        &self,
+        film: &mut dyn SkirtFilmModel,
+        x: &Vector3<f64>,
+        v: &Vector3<f64>,
+        accel: &Vector3<f64>,
+        h: f64,
+        p: &Primary,
+        lin: &mut Linearisation,
+        count: &mut usize,
+    ) -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
+        let cfg = &self.integration;
+        let full = self.stage(film, x, v, h, &(v + accel * h), p, lin, count)?;
+        let half = self.stage(film, x, v, h / 2.0, &(v + accel * (h / 2.0)), p, lin, count)?;
+        let guess = half.velocity * 2.0 - v;
+        let second = self.stage(film, &half.position, &half.velocity, h / 2.0, &guess, p, lin, count)?;
+        let xe = second.position * 2.0 - full.position;
+        let ve = second.velocity * 2.0 - full.velocity;
+        let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
+        let vel_tol = cfg.tolerance / cfg.max_step;
+        let mut err: f64 = 0.0;
+        for i in 0..3 {
+            err = err.max((second.position[i] - full.position[i]).abs() * scale[i] / cfg.tolerance);
+            err = err.max((second.velocity[i] - full.velocity[i]).abs() * scale[i] / vel_tol);
+        }
+        let loads = self.loads(film, &xe, &ve, p, count)?;
+        Ok((xe, ve, loads, err))
+    }
+
+    /// The accelerations M⁻¹ G at a state.
+    fn acceleration(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads) -> Vector3<f64> {
+        let mut a = self.mass_matrix(p).lu().solve(&self.forces(x, v, p, loads)).unwrap_or_else(Vector3::zeros);
+        if self.liner.mass == 0.0 {
+            a[2] = 0.0;
+        }
+        a
     }
 
     /// Advances the state over `dt` with the inputs held; returns the loads at the end.
@@ -471,42 +502,31 @@ impl SecondaryMotion {
         }
         let cfg = &self.integration;
         let mut report = StepReport::default();
+        let count = &mut report.film_evaluations;
         let mut x = Vector3::from(state.position);
         let mut v = Vector3::from(state.velocity);
         let mut t = 0.0;
         let mut h = if cfg.fixed || !(state.next_step > 0.0) { cfg.max_step } else { state.next_step.min(cfg.max_step) };
-        let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
-        let mut last = None;
+        let mut loads = self.loads(film, &x, &v, p, count)?;
+        let mut lin = self.linearise(film, &x, &v, p, &loads, count)?;
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
-            let trial = (|| -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
-                let full = self.euler(film, &x, &v, step, p, &mut report.film_evaluations)?;
-                let half = self.euler(film, &x, &v, step / 2.0, p, &mut report.film_evaluations)?;
-                let second = self.stage(film, &half.position, &half.velocity, step / 2.0, &half.velocity, p, &mut report.film_evaluations)?;
-                let xe = second.position * 2.0 - full.position;
-                let ve = second.velocity * 2.0 - full.velocity;
-                let vel_tol = cfg.tolerance / cfg.max_step;
-                let mut err: f64 = 0.0;
-                for i in 0..3 {
-                    err = err.max((second.position[i] - full.position[i]).abs() * scale[i] / cfg.tolerance);
-                    err = err.max((second.velocity[i] - full.velocity[i]).abs() * scale[i] / vel_tol);
-                }
-                let loads = self.loads(film, &xe, &ve, p, &mut report.film_evaluations)?;
-                Ok((xe, ve, loads, err))
-            })();
-            match trial {
-                Ok((xe, ve, loads, err)) if cfg.fixed || err <= 1.0 => {
+            let accel = self.acceleration(&x, &v, p, &loads);
+            match self.richardson(film, &x, &v, &accel, step, p, &mut lin, count) {
+                Ok((xe, ve, end, err)) if cfg.fixed || err <= 1.0 => {
                     film.accept();
                     x = xe;
                     v = ve;
+                    loads = end;
                     t += step;
                     report.accepted += 1;
-                    last = Some(loads);
                     if !cfg.fixed {
                         let grow = if err > 0.0 { (0.9 / err.sqrt()).clamp(0.2, 2.0) } else { 2.0 };
                         // A step cut short by the end of the interval does not shrink the next.
                         h = if step < h && grow >= 1.0 { h } else { step * grow }.min(cfg.max_step);
                     }
+                    // The linearisation of the new state serves the next step.
+                    lin = self.linearise(film, &x, &v, p, &loads, count)?;
                 }
                 Ok((_, _, _, err)) => {
                     report.rejected += 1;
@@ -521,6 +541,7 @@ impl SecondaryMotion {
                     if h < cfg.min_step {
                         return Err(format!("the secondary motion cannot be resolved with steps above {} s: {e}", cfg.min_step));
                     }
+                    lin = self.linearise(film, &x, &v, p, &loads, count)?;
                 }
             }
             if h < cfg.min_step {
@@ -530,10 +551,6 @@ impl SecondaryMotion {
         state.position = x.into();
         state.velocity = v.into();
         state.next_step = h;
-        let loads = match last {
-            Some(l) => l,
-            None => self.loads(film, &x, &v, p, &mut report.film_evaluations)?,
-        };
         Ok((loads, report))
     }
 
