@@ -192,11 +192,10 @@ struct Linearisation {
     stiffness: Matrix3<f64>,
 }
 
-/// One implicit stage x = Q0 + d v, M (v − V0) = d G(x, v): its solution and the loads there.
+/// The solution of one implicit stage x = Q0 + d v, M (v − V0) = d G(x, v).
 struct Stage {
     position: Vector3<f64>,
     velocity: Vector3<f64>,
-    loads: SkirtLoads,
 }
 
 impl SecondaryMotion {
@@ -420,7 +419,6 @@ impl SecondaryMotion {
             let loads = self.loads(film, &x, &v, p, count)?;
             if refresh {
                 *lin = self.linearise(film, &x, &v, p, &loads, count)?;
-                refresh = false;
             }
             let g = self.forces(&x, &v, p, &loads);
             let mut r = m * (v - v0) - g * d;
@@ -436,9 +434,7 @@ impl SecondaryMotion {
             let size = (0..3).map(|i| (dv[i] * d * scale[i]).abs()).fold(0.0, f64::max);
             v -= dv;
             if size <= tol {
-                let x = q0 + v * d;
-                let loads = self.loads(film, &x, &v, p, count)?;
-                return Ok(Stage { position: x, velocity: v, loads });
+                return Ok(Stage { position: q0 + v * d, velocity: v });
             }
             refresh = size > 0.3 * last_size;
             last_size = size;
