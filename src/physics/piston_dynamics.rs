@@ -47,7 +47,7 @@ pub struct Piston {
     /// L
     pub skirt_length: f64,
     /// a: from the skirt top down to the pin axis.
-    pub pin_below_top: f64,
+    pub pin_to_skirt_top: f64,
     /// e_p: pin axis from the piston axis, + thrust.
     pub pin_offset: f64,
     /// c_g: centre of mass from the piston axis, + thrust.
@@ -203,10 +203,10 @@ impl SecondaryMotion {
         let p = &self.piston;
         finite_positive("skirt_length", p.skirt_length)?;
         finite_positive("bore", p.bore)?;
-        if !(p.pin_below_top.is_finite() && (0.0..=p.skirt_length).contains(&p.pin_below_top)) {
+        if !(p.pin_to_skirt_top.is_finite() && (0.0..=p.skirt_length).contains(&p.pin_to_skirt_top)) {
             return Err(format!(
-                "the pin axis must lie along the skirt: 0 <= pin_below_top = {} <= skirt_length = {}",
-                p.pin_below_top, p.skirt_length
+                "the pin axis must lie along the skirt: 0 <= pin_to_skirt_top = {} <= skirt_length = {}",
+                p.pin_to_skirt_top, p.skirt_length
             ));
         }
         for (name, v) in [("pin_offset", p.pin_offset), ("cog_offset", p.cog_offset), ("cog_above_pin", p.cog_above_pin)] {
@@ -239,14 +239,14 @@ impl SecondaryMotion {
 
     /// The state at rest with the skirt edges at (e_t, e_b) from the liner axis.
     pub fn state_at(&self, e_top: f64, e_bottom: f64) -> SecondaryState {
-        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        let (a, l) = (self.piston.pin_to_skirt_top, self.piston.skirt_length);
         let beta = (e_top - e_bottom) / l;
         SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step }
     }
 
     /// Skirt edges relative to the liner, from the piston and liner coordinates.
     fn skirt(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary) -> SkirtPosition {
-        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        let (a, l) = (self.piston.pin_to_skirt_top, self.piston.skirt_length);
         let (xl, vl) = (x[2] + p.liner_displacement, v[2] + p.liner_velocity);
         SkirtPosition {
             e_top: x[0] + a * x[1] - xl,
@@ -319,7 +319,7 @@ impl SecondaryMotion {
 
     /// ∂(skirt edge positions)/∂(y, β, x_l): row 0 top, row 1 bottom.
     fn edge_map(&self) -> [[f64; 3]; 2] {
-        let (a, l) = (self.piston.pin_below_top, self.piston.skirt_length);
+        let (a, l) = (self.piston.pin_to_skirt_top, self.piston.skirt_length);
         [[1.0, a, -1.0], [1.0, -(l - a), -1.0]]
     }
 
@@ -664,7 +664,7 @@ pub(crate) mod tests {
     pub fn piston() -> Piston {
         Piston {
             skirt_length: 0.03,
-            pin_below_top: 0.012,
+            pin_to_skirt_top: 0.012,
             pin_offset: 0.7e-3,
             cog_offset: 0.13e-3,
             cog_above_pin: 2e-3,
@@ -699,7 +699,7 @@ pub(crate) mod tests {
     #[test]
     fn a_constant_side_load_settles_where_the_film_balances_it_and_the_moment_vanishes() {
         let pis = piston();
-        let (a, b) = (pis.pin_below_top, pis.skirt_length - pis.pin_below_top);
+        let (a, b) = (pis.pin_to_skirt_top, pis.skirt_length - pis.pin_to_skirt_top);
         let k = 2e7;
         for (pressure, angle, accel) in [(30e5, 0.1, -2000.0), (60e5, -0.15, 1500.0), (1e5, 0.2, 3000.0)] {
             let p = primary(pressure, angle, accel);
@@ -746,7 +746,7 @@ pub(crate) mod tests {
     /// A symmetric piston (pin at mid-skirt, centre of mass on the pin, no offsets, no gravity)
     /// under a constant rod force translates without tilt, a damped oscillator.
     fn symmetric() -> Piston {
-        Piston { pin_below_top: 0.015, pin_offset: 0.0, cog_offset: 0.0, cog_above_pin: 0.0, gravity: 0.0, ..piston() }
+        Piston { pin_to_skirt_top: 0.015, pin_offset: 0.0, cog_offset: 0.0, cog_above_pin: 0.0, gravity: 0.0, ..piston() }
     }
 
     #[test]
@@ -848,7 +848,7 @@ pub(crate) mod tests {
         // liner), and the skirt positions relative to the liner are those of a fixed liner.
         // (Liner damping 2e4 N·s/m, ζ ≈ 0.8, so that 100 ms settle it to far below 1e-6.)
         let pis = piston();
-        let (a, b) = (pis.pin_below_top, pis.skirt_length - pis.pin_below_top);
+        let (a, b) = (pis.pin_to_skirt_top, pis.skirt_length - pis.pin_to_skirt_top);
         let p = primary(40e5, 0.1, -1000.0);
         let mut m = motion(pis, 1e-11, 1e-4);
         let fixed_film = SpringPads { stiffness: 2e7, damping: 2e3, above: a, below: b };
@@ -875,7 +875,7 @@ pub(crate) mod tests {
         let good = motion(piston(), 1e-9, 1e-5);
         assert!(good.validate().is_ok());
         let mut m = good;
-        m.piston.pin_below_top = 0.05;
+        m.piston.pin_to_skirt_top = 0.05;
         assert!(m.validate().unwrap_err().contains("pin axis"));
         let mut m = good;
         m.piston.piston_mass = f64::NAN;
