@@ -55,6 +55,20 @@
 //! is column diagonally dominant, for both of which Gaussian elimination
 //! without pivoting is stable.
 //!
+//! Average flow (Patir & Cheng 1978, 1979), for rough surfaces: the pressure
+//! flow is scaled by per-node flow factors φx, φz and the shear flow adds a
+//! Couette-like thickness,
+//!   q = −(h³/(12µ)) (φx ∂p/∂x, φz ∂p/∂z) + (U/2)(h + h_s) e_x,
+//! h_s = σ (V_r1 − V_r2) φs for one surface moving (Patir & Cheng 1979,
+//! eq. (21) in flux form). Both enter only the face coefficients
+//! ([`Reynolds::set_flow_factors`]), so the scheme, its cavitation models
+//! and its mass balance are unchanged; without them φ = 1 and h_s = 0.
+//!
+//! Sensitivities: after a Swift–Stieber solve the factor of the final
+//! active set is kept, so the derivative of the pressure with respect to the
+//! squeeze field ∂h/∂t (the film force is linear in it for a fixed active set)
+//! costs one more back substitution ([`Reynolds::squeeze_sensitivity`]).
+//!
 //! Integrals (forces, shear) use the trapezoidal rule with Gregory's end
 //! corrections at pressure (Dirichlet) edges, exact for a parabola, so that a
 //! short-bearing pressure profile is integrated exactly across the film.
@@ -298,6 +312,11 @@ pub struct Reynolds {
     mu: Vec<f64>,
     /// Fluidity 1/µ; a face takes the mean of its two nodes (harmonic-mean viscosity).
     phi: Vec<f64>,
+    /// Patir–Cheng pressure flow factors φx, φz per node (1 without roughness)
+    /// and the shear-flow thickness h_s on the east x-face of each node (m).
+    flow_x: Vec<f64>,
+    flow_z: Vec<f64>,
+    shear_thickness: Vec<f64>,
     speed: f64,
     film_set: bool,
     // Faces: conductance h³/(12µ)·length/spacing of the east (gx) and north
@@ -339,6 +358,8 @@ pub struct Reynolds {
     cols: Vec<usize>,
     rhs: Vec<f64>,
     band: Band,
+    /// `band` holds the LDLᵀ factor of the last Swift–Stieber active set.
+    factor_ready: bool,
     /// Half-resolution copy (every other column) for the cold-start guess.
     coarse: Option<Box<Reynolds>>,
 }
@@ -483,6 +504,9 @@ impl Reynolds {
             dhdt: vec![0.0; n],
             mu: vec![viscosity; n],
             phi: vec![1.0 / viscosity; n],
+            flow_x: vec![1.0; n],
+            flow_z: vec![1.0; n],
+            shear_thickness: vec![0.0; n],
             speed: 0.0,
             film_set: false,
             gx: vec![0.0; n],
@@ -510,6 +534,7 @@ impl Reynolds {
             cols: Vec::with_capacity(nxn),
             rhs: Vec::with_capacity(n),
             band: Band::default(),
+            factor_ready: false,
             coarse: None,
         })
     }
@@ -578,6 +603,47 @@ impl Reynolds {
         for (f, m) in self.phi.iter_mut().zip(mu) {
             *f = 1.0 / m;
         }
+        Ok(())
+    }
+
+    /// Patir–Cheng average-flow factors: pressure flow factors φx (along x,
+    /// the sliding direction) and φz per node, and optionally the shear-flow
+    /// thickness h_s = σ (V_r1 − V_r2) φs on the east x-face of every node (m;
+    /// the entry of the last column of an open film is ignored). A face takes
+    /// the mean of φ/µ of its two nodes. φ = 1, h_s = 0 is the smooth film.
+    pub fn set_flow_factors(
+        &mut self,
+        phi_x: &[f64],
+        phi_z: &[f64],
+        shear_thickness_east_face: Option<&[f64]>,
+    ) -> Result<(), String> {
+        self.check_len("phi_x", phi_x.len())?;
+        self.check_len("phi_z", phi_z.len())?;
+        for (name, f) in [("phi_x", phi_x), ("phi_z", phi_z)] {
+            if let Some((k, v)) = f
+                .iter()
+                .enumerate()
+                .find(|(_, v)| !(v.is_finite() && **v > 0.0))
+            {
+                return Err(format!(
+                    "Reynolds: pressure flow factor {name} must be finite and > 0, got {v} at node {k}"
+                ));
+            }
+        }
+        match shear_thickness_east_face {
+            Some(s) => {
+                self.check_len("shear_thickness", s.len())?;
+                if let Some((k, v)) = s.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                    return Err(format!(
+                        "Reynolds: shear-flow thickness must be finite, got {v} at face {k}"
+                    ));
+                }
+                self.shear_thickness.copy_from_slice(s);
+            }
+            None => self.shear_thickness.fill(0.0),
+        }
+        self.flow_x.copy_from_slice(phi_x);
+        self.flow_z.copy_from_slice(phi_z);
         Ok(())
     }
 
@@ -817,17 +883,64 @@ impl Reynolds {
     /// ∫∫ (h/2) ∂p/∂x dA: the Poiseuille part of the shear, equal on both
     /// surfaces (τ = ∓µΔU/h − (h/2)∂p/∂x). Midpoint rule on the x-faces.
     pub fn poiseuille_shear_integral(&self) -> f64 {
+        self.weighted_poiseuille_shear_integral(|_| 1.0)
+    }
+
+    /// ∫∫ f (h/2) ∂p/∂x dA with a factor f per east x-face, given by the
+    /// index of the face's west node (e.g. the Patir–Cheng φfp of the face).
+    pub fn weighted_poiseuille_shear_integral(&self, f: impl Fn(usize) -> f64) -> f64 {
         let mut s = 0.0;
         for i in 0..self.nxn {
             for j in 0..self.nzn {
                 let k = i * self.nzn + j;
                 let e = self.nb[k][1];
                 if e != NONE {
-                    s += 0.5 * self.hx[k] * (self.p[e as usize] - self.p[k]) * self.qz[j];
+                    s += f(k) * 0.5 * self.hx[k] * (self.p[e as usize] - self.p[k]) * self.qz[j];
                 }
             }
         }
         s
+    }
+
+    /// Quadrature weight of every node (m²): ∫∫ g dA ≈ Σ w_k g_k, the rule
+    /// of [`Reynolds::pressure_integral`].
+    pub fn quadrature_weights(&self) -> &[f64] {
+        &self.qw
+    }
+
+    /// Derivative of the Swift–Stieber pressure with respect to the squeeze
+    /// field, for the active set of the last [`Reynolds::solve_reynolds`]:
+    /// `dp = ∂p/∂s` for the direction ∂(∂h/∂t)/∂s = `d_dhdt` (per node, m/s
+    /// per unit of s). With the pressurised set fixed the discrete Reynolds
+    /// equation A p = b₀ − A_cv ∂h/∂t is linear in ∂h/∂t, so dp solves
+    /// A δp = −A_cv δ(∂h/∂t) on the pressurised nodes with the factor already
+    /// computed (one back substitution); dp = 0 on cavitated and held nodes.
+    /// A direction that would move a node across the free boundary is exact
+    /// only on the side of the current set.
+    pub fn squeeze_sensitivity(&mut self, d_dhdt: &[f64], dp: &mut [f64]) -> Result<(), String> {
+        self.check_len("d_dhdt", d_dhdt.len())?;
+        self.check_len("dp", dp.len())?;
+        if !self.factor_ready {
+            return Err(
+                "Reynolds::squeeze_sensitivity: needs a Swift–Stieber solve of the current film first"
+                    .into(),
+            );
+        }
+        dp.fill(0.0);
+        let m = self.order.len();
+        if m == 0 {
+            return Ok(());
+        }
+        self.rhs.clear();
+        for r in 0..m {
+            let k = self.order[r] as usize;
+            self.rhs.push(-self.area[k] * d_dhdt[k]);
+        }
+        self.band.solve_symmetric(&mut self.rhs);
+        for r in 0..m {
+            dp[self.order[r] as usize] = self.rhs[r];
+        }
+        Ok(())
     }
 
     fn free_count(&self) -> usize {
@@ -840,6 +953,7 @@ impl Reynolds {
         if !self.film_set {
             return Err("Reynolds: set_film must be called before solving".into());
         }
+        self.factor_ready = false;
         face_coefficients(
             FaceInput {
                 nb: &self.nb,
@@ -847,6 +961,9 @@ impl Reynolds {
                 h: &self.h,
                 hx: &self.hx,
                 phi: &self.phi,
+                flow_x: &self.flow_x,
+                flow_z: &self.flow_z,
+                shear_thickness: &self.shear_thickness,
                 dhdt: &self.dhdt,
                 area: &self.area,
                 wx: &self.wx,
@@ -1053,6 +1170,7 @@ impl Reynolds {
         self.theta.fill(1.0);
         self.warm = true;
         self.mode = Mode::Reynolds;
+        self.factor_ready = true;
         self.flows = self.boundary_flows();
         self.flows.cavitation_source += cav;
         Ok(SolveInfo {
@@ -1102,6 +1220,11 @@ impl Reynolds {
                 c.hx[kc] = self.h[kf + nzn];
                 c.dhdt[kc] = self.dhdt[kf];
                 c.mu[kc] = self.mu[kf];
+                c.phi[kc] = self.phi[kf];
+                c.flow_x[kc] = self.flow_x[kf];
+                c.flow_z[kc] = self.flow_z[kf];
+                c.shear_thickness[kc] =
+                    0.5 * (self.shear_thickness[kf] + self.shear_thickness[kf + nzn]);
             }
         }
         c.speed = self.speed;
@@ -1243,6 +1366,7 @@ impl Reynolds {
                 self.full[k] = free[k] && b > 0.0;
             }
         }
+        self.factor_ready = false;
         let (m, bw) = self.order_unknowns(&free);
         for k in 0..n {
             if !free[k] {
@@ -1628,6 +1752,9 @@ struct FaceInput<'a> {
     h: &'a [f64],
     hx: &'a [f64],
     phi: &'a [f64],
+    flow_x: &'a [f64],
+    flow_z: &'a [f64],
+    shear_thickness: &'a [f64],
     dhdt: &'a [f64],
     area: &'a [f64],
     wx: &'a [f64],
@@ -1650,8 +1777,9 @@ struct FaceOutput<'a> {
 }
 
 /// Face conductances g = h_f³ (φ_a + φ_b)/24 · length/spacing (φ = 1/µ, so
-/// (φ_a + φ_b)/24 = 1/(12µ_f) with the harmonic-mean viscosity), Couette
-/// coefficients c = (U/2) h_f · length, and the per-node tables.
+/// (φ_a + φ_b)/24 = 1/(12µ_f) with the harmonic-mean viscosity; each φ times
+/// the node's Patir–Cheng flow factor), Couette coefficients
+/// c = (U/2)(h_f + h_s) · length, and the per-node tables.
 fn face_coefficients(i: FaceInput, o: FaceOutput) {
     let n = i.h.len();
     for (col, chunk) in i.nb.chunks_exact(i.nzn).enumerate() {
@@ -1660,12 +1788,16 @@ fn face_coefficients(i: FaceInput, o: FaceOutput) {
             let [_, e, _, nn] = *nbk;
             if e != NONE {
                 let hf = i.hx[k];
-                o.gx[k] = hf * hf * hf * (i.phi[k] + i.phi[e as usize]) * i.wz[j] * i.kx;
-                o.cx[k] = 0.5 * i.u * hf * i.wz[j];
+                let e = e as usize;
+                let fl = i.phi[k] * i.flow_x[k] + i.phi[e] * i.flow_x[e];
+                o.gx[k] = hf * hf * hf * fl * i.wz[j] * i.kx;
+                o.cx[k] = 0.5 * i.u * (hf + i.shear_thickness[k]) * i.wz[j];
             }
             if nn != NONE {
                 let hf = 0.5 * (i.h[k] + i.h[nn as usize]);
-                o.gz[k] = hf * hf * hf * (i.phi[k] + i.phi[nn as usize]) * i.wx[col] * i.kz;
+                let nn = nn as usize;
+                let fl = i.phi[k] * i.flow_z[k] + i.phi[nn] * i.flow_z[nn];
+                o.gz[k] = hf * hf * hf * fl * i.wx[col] * i.kz;
             }
         }
     }
@@ -2176,6 +2308,301 @@ mod tests {
             .set_film_content(Some(&vec![-1.0; n]))
             .unwrap_err()
             .contains("content"));
+    }
+
+    /// Rigid parabolic slider (cylinder on a plane), infinitely wide: h = h₀ + x²/(2R), one
+    /// surface sliding at U (so U₁ + U₂ = U), flooded ambient inlet at x = −X, Reynolds exit.
+    /// With x = b tan γ, b = √(2Rh₀), h = h₀ sec²γ, the 1-D Reynolds equation
+    /// p' = 6µU (h − h*)/h³ becomes dp/dγ = (6µU b/h₀²)(cos²γ − cos⁴γ/cos²γ*) (h* = h(γ*)). The
+    /// exit γ* follows from p(γ*) = 0:
+    ///   [γ/2 + sin2γ/4] − sec²γ* [3γ/8 + sin2γ/4 + sin4γ/32], from γ_in = atan(−X/b) to γ*, = 0,
+    /// and by parts w = ∫p dx = −∫x p' dx = −(12µUR/h₀) ∫ sinγ cosγ (1 − cos²γ/cos²γ*) dγ
+    ///   = (12µUR/h₀) [sin²γ_in/2 + cos⁴γ_in/(4cos²γ*) − sin²γ*/2 − cos²γ*/4].
+    /// For X → ∞ (γ_in = −π/2) this is w = 3cos²γ* µUR/h₀ with tanγ* = 0.47513: the constant
+    /// 2.4475 (Martin 1916 for one moving surface). Returns (γ*, w h₀/(µUR)).
+    fn parabolic_slider_exact(x_in_over_b: f64) -> (f64, f64) {
+        let gi = (-x_in_over_b).atan();
+        let a = |t: f64| t / 2.0 + (2.0 * t).sin() / 4.0;
+        let b = |t: f64| 3.0 * t / 8.0 + (2.0 * t).sin() / 4.0 + (4.0 * t).sin() / 32.0;
+        let f = |g: f64| (a(g) - a(gi)) - (b(g) - b(gi)) / g.cos().powi(2);
+        let (mut lo, mut hi) = (1e-9, 0.5 * PI - 1e-9);
+        for _ in 0..200 {
+            let m = 0.5 * (lo + hi);
+            if f(m) > 0.0 {
+                lo = m;
+            } else {
+                hi = m;
+            }
+        }
+        let g = 0.5 * (lo + hi);
+        let c2 = g.cos().powi(2);
+        let w = 12.0
+            * (gi.sin().powi(2) / 2.0 + gi.cos().powi(4) / (4.0 * c2)
+                - g.sin().powi(2) / 2.0
+                - c2 / 4.0);
+        (g, w)
+    }
+
+    // 10. Parabolic slider against the closed form above. The constant itself: 2.4475 for the
+    //     infinite inlet (1e-4), tan γ* = 0.4751. The finite-volume film (z sealed: the 1-D
+    //     equation) from x = −X to 2b against the exact finite-inlet load, at R/h₀ = 1e3 with
+    //     X = 20b and at R/h₀ = 1e4 with X = 10b, on b/Δx = 10, 20, 40, 100, 200. The error
+    //     oscillates in sign (the Reynolds exit moves through the cells; measured at R/h₀ = 1e3:
+    //     +1.8e-4, −3.3e-4, +4.3e-5, −1.3e-5, +1.7e-6), so the check is on its envelope: every
+    //     error < 5e-4, the coarse pair's largest > 10 × the fine pair's, and < 3e-5 at 200.
+    #[test]
+    fn parabolic_slider_carries_martin_load() {
+        let (g_inf, w_inf) = parabolic_slider_exact(1e12);
+        assert!((w_inf - 2.4475).abs() < 1e-4, "{w_inf}");
+        assert!((g_inf.tan() - 0.4751).abs() < 1e-4, "{}", g_inf.tan());
+        let u = 4.0;
+        let x_out = 2.0;
+        for (r, h0, x_in) in [(0.01_f64, 10e-6_f64, 20.0), (0.05, 5e-6, 10.0)] {
+            let (_, w_exact) = parabolic_slider_exact(x_in);
+            let b = (2.0 * r * h0).sqrt();
+            let mut errs = vec![];
+            for per_b in [10, 20, 40, 100, 200] {
+                let nx = ((x_in + x_out) * per_b as f64).round() as usize;
+                let open = XBoundary::Open {
+                    lower: Boundary::AMBIENT,
+                    upper: Boundary::AMBIENT,
+                };
+                let lz = 0.01;
+                let mut k = strip(
+                    nx,
+                    2,
+                    (x_in + x_out) * b,
+                    lz,
+                    open,
+                    Boundary::Symmetry,
+                    Boundary::Symmetry,
+                );
+                let x0 = -x_in * b;
+                k.set_film_fn(|x, _| h0 + (x + x0).powi(2) / (2.0 * r), |_, _| 0.0)
+                    .unwrap();
+                k.set_speed(u).unwrap();
+                k.solve_reynolds().unwrap();
+                let [load] = k.pressure_integral(|_, _| [1.0]);
+                let w = load / lz * h0 / (MU * u * r);
+                errs.push(rel(w, w_exact));
+            }
+            let coarse = errs[0].max(errs[1]);
+            let fine = errs[3].max(errs[4]);
+            assert!(
+                errs.iter().all(|&e| e < 5e-4) && coarse > 10.0 * fine && errs[4] < 3e-5,
+                "R/h0 {}: {errs:?}",
+                r / h0
+            );
+        }
+    }
+
+    // 11. Rectangular plate a × b in pure squeeze, all edges ambient, uniform h, ∂h/∂t = −v:
+    //     ∇²p = −12µv/h³ with p = 0 on the edges is Prandtl's torsion problem (∇²φ = −2,
+    //     ∫φ dA = J/2) scaled by 6µv/h³, so W = (3µv/h³) J with the torsion constant of the
+    //     rectangle (Timoshenko & Goodier, Theory of Elasticity, §109):
+    //       W = (µ v a³ b/h³) [1 − (192 a/(π⁵ b)) Σ_{n odd} tanh(nπb/(2a))/n⁵],
+    //     b → ∞ the infinitely long strip µva³b/h³ (test 1). At b/a = 1 and 3: within 1e-3 at
+    //     32 intervals across a, second order (error ratio > 3.5 on halving the spacing).
+    #[test]
+    fn rectangular_plate_squeeze_matches_series() {
+        let (h, v, a): (f64, f64, f64) = (15e-6, 2e-3, 0.01);
+        for aspect in [1.0, 3.0] {
+            let b = aspect * a;
+            let mut sum = 0.0;
+            for n in (1..200).step_by(2) {
+                let n = n as f64;
+                sum += (n * PI * b / (2.0 * a)).tanh() / n.powi(5);
+            }
+            let exact =
+                MU * v * a.powi(3) * b / h.powi(3) * (1.0 - 192.0 * a / (PI.powi(5) * b) * sum);
+            let mut errs = vec![];
+            for na in [32, 64] {
+                let nb = (na as f64 * aspect) as usize;
+                let open = XBoundary::Open {
+                    lower: Boundary::AMBIENT,
+                    upper: Boundary::AMBIENT,
+                };
+                let mut k = strip(na, nb, a, b, open, Boundary::AMBIENT, Boundary::AMBIENT);
+                k.set_film_fn(|_, _| h, |_, _| -v).unwrap();
+                k.solve_reynolds().unwrap();
+                let [w] = k.pressure_integral(|_, _| [1.0]);
+                errs.push(rel(w, exact));
+                // All the squeezed volume leaves through the four edges.
+                let f = k.flows();
+                let out = f.x_lower + f.x_upper + f.z_lower + f.z_upper;
+                assert!(rel(out, v * a * b) < 1e-10, "{out}");
+            }
+            assert!(
+                errs[0] < 1e-3 && errs[0] / errs[1] > 3.5,
+                "b/a {aspect}: {errs:?}"
+            );
+        }
+    }
+
+    // 12. Flow factors. (a) A uniform φx scales the pressure of a film sealed in z (1-D) by
+    //     exactly 1/φx (A p = b with A ∝ φx), 1e-12. (b) φ = 1, h_s = 0 is the smooth film,
+    //     bit for bit. (c) The shear-flow thickness h_s(x) enters the Couette flux: the 1-D
+    //     solution is p' = 6µU (h + h_s − C)/(φx h³), C from p(0) = p(B) = 0; FV load within
+    //     2e-4 of Simpson's integral of it at 200 intervals, at two amplitudes of h_s.
+    #[test]
+    fn flow_factors_scale_and_shift_the_film() {
+        let (bl, h0, h1, u, lz) = (0.02, 10e-6, 20e-6, 5.0, 0.01);
+        let h = move |x: f64| h1 + (h0 - h1) * x / bl;
+        let open = XBoundary::Open {
+            lower: Boundary::AMBIENT,
+            upper: Boundary::AMBIENT,
+        };
+        let mut k = strip(200, 2, bl, lz, open, Boundary::Symmetry, Boundary::Symmetry);
+        k.set_film_fn(|x, _| h(x), |_, _| 0.0).unwrap();
+        k.set_speed(u).unwrap();
+        k.solve_reynolds().unwrap();
+        let p_smooth = k.pressure().to_vec();
+        let n = k.len();
+        k.set_flow_factors(&vec![1.0; n], &vec![1.0; n], None)
+            .unwrap();
+        k.solve_reynolds().unwrap();
+        assert_eq!(k.pressure(), &p_smooth[..]);
+        k.set_flow_factors(&vec![0.6; n], &vec![1.0; n], None)
+            .unwrap();
+        k.solve_reynolds().unwrap();
+        for (p, q) in k.pressure().iter().zip(&p_smooth) {
+            assert!((p * 0.6 - q).abs() <= 1e-12 * p_smooth.iter().fold(0.0_f64, |a, &b| a.max(b)));
+        }
+        for amp in [1e-6, 3e-6] {
+            let hs = move |x: f64| amp * (PI * x / bl).sin();
+            let phi = 0.8;
+            // p' = 6µU (h + h_s − C)/(φ h³) with ∫(h + h_s − C)/h³ = 0.
+            let i2 = simpson(|x| (h(x) + hs(x)) / h(x).powi(3), 0.0, bl, 2000);
+            let i3 = simpson(|x| h(x).powi(-3), 0.0, bl, 2000);
+            let c = i2 / i3;
+            let p = |x: f64| {
+                6.0 * MU * u / phi * simpson(|s| (h(s) + hs(s) - c) / h(s).powi(3), 0.0, x, 400)
+            };
+            let exact = simpson(p, 0.0, bl, 400);
+            let mut face = vec![0.0; n];
+            for i in 0..=200 {
+                for j in 0..3 {
+                    face[k.index(i, j)] = hs(k.node_x(i) + 0.5 * bl / 200.0);
+                }
+            }
+            k.set_flow_factors(&vec![phi; n], &vec![1.0; n], Some(&face))
+                .unwrap();
+            k.solve_reynolds().unwrap();
+            let [load] = k.pressure_integral(|_, _| [1.0]);
+            assert!(
+                rel(load / lz, exact) < 2e-4,
+                "amp {amp}: {} vs {exact}",
+                load / lz
+            );
+        }
+    }
+
+    // 13. The mass-conserving transient of test 6 with rough-surface flow factors (φx, φz
+    //     varying over the film, a shear-flow thickness): the stored volume still changes
+    //     exactly by the boundary flows at every step (1e-10 of the flows).
+    #[test]
+    fn transient_mass_balance_with_flow_factors() {
+        let (r, c) = (0.02, 20e-6);
+        let mut k = strip(
+            48,
+            8,
+            2.0 * PI * r,
+            0.015,
+            XBoundary::Periodic,
+            Boundary::AMBIENT,
+            Boundary::AMBIENT,
+        );
+        k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
+        k.set_speed(5.0).unwrap();
+        let n = k.len();
+        let fx: Vec<f64> = (0..n).map(|q| 0.5 + 0.05 * (q % 9) as f64).collect();
+        let fz: Vec<f64> = (0..n).map(|q| 0.7 + 0.03 * (q % 5) as f64).collect();
+        let hs: Vec<f64> = (0..n).map(|q| 0.3e-6 * ((q % 11) as f64 - 5.0)).collect();
+        k.set_flow_factors(&fx, &fz, Some(&hs)).unwrap();
+        let dt = 2e-4;
+        let mut v0: Option<f64> = None;
+        let mut saw_cavitation = false;
+        for s in 0..100 {
+            let e = 0.7 * (50.0 * s as f64 * dt).sin();
+            k.set_film_fn(|x, _| c * (1.0 - e * (x / r).cos()), |_, _| 0.0)
+                .unwrap();
+            k.step(dt).unwrap();
+            let v1 = k.stored_volume();
+            let f = k.flows();
+            if let Some(v0) = v0 {
+                let bal = (v1 - v0) - (f.supply - f.z_lower - f.z_upper) * dt;
+                let scale = (f.supply.abs() + f.z_lower.abs() + f.z_upper.abs()) * dt;
+                assert!(bal.abs() < 1e-10 * scale, "step {s}: {bal} vs {scale}");
+            }
+            saw_cavitation |= k.fluid_fraction().iter().any(|&t| t < 0.99);
+            v0 = Some(v1);
+        }
+        assert!(saw_cavitation);
+    }
+
+    // 14. squeeze_sensitivity against central differences of the Swift–Stieber pressure in
+    //     the squeeze field (a journal film with cavitation, the active set unchanged by the
+    //     small step): 1e-7 relative to the peak sensitivity, for two directions.
+    #[test]
+    fn squeeze_sensitivity_matches_finite_differences() {
+        let (r, c) = (0.02, 20e-6);
+        let mut k = strip(
+            48,
+            8,
+            2.0 * PI * r,
+            0.015,
+            XBoundary::Periodic,
+            Boundary::AMBIENT,
+            Boundary::AMBIENT,
+        );
+        k.set_speed(5.0).unwrap();
+        let film = |x: f64| c * (1.0 - 0.6 * (x / r).cos());
+        let n = k.len();
+        let base: Vec<f64> = (0..n).map(|q| -1e-3 * (q as f64 * 0.37).cos()).collect();
+        let mut hn = vec![0.0; n];
+        for i in 0..48 {
+            for j in 0..9 {
+                hn[k.index(i, j)] = film(k.node_x(i));
+            }
+        }
+        assert!(k.squeeze_sensitivity(&base, &mut vec![0.0; n]).is_err());
+        for dir in [0, 1] {
+            let d: Vec<f64> = (0..48 * 9)
+                .map(|q| {
+                    if dir == 0 {
+                        -((q / 9) as f64 * 2.0 * PI / 48.0).cos()
+                    } else {
+                        1.0
+                    }
+                })
+                .collect();
+            k.set_film(&hn, None, &base).unwrap();
+            k.solve_reynolds().unwrap();
+            let mut dp = vec![0.0; n];
+            k.squeeze_sensitivity(&d, &mut dp).unwrap();
+            let eps = 1e-6;
+            let mut pm = [vec![], vec![]];
+            for (s, sgn) in [1.0, -1.0].iter().enumerate() {
+                let dh: Vec<f64> = base
+                    .iter()
+                    .zip(&d)
+                    .map(|(b, d)| b + sgn * eps * d)
+                    .collect();
+                k.set_film(&hn, None, &dh).unwrap();
+                k.solve_reynolds().unwrap();
+                pm[s] = k.pressure().to_vec();
+            }
+            let scale = dp.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+            assert!(scale > 0.0);
+            for q in 0..n {
+                let fd = (pm[0][q] - pm[1][q]) / (2.0 * eps);
+                assert!(
+                    (fd - dp[q]).abs() < 1e-7 * scale,
+                    "dir {dir} node {q}: {fd} vs {}",
+                    dp[q]
+                );
+            }
+        }
     }
 
     // 9. Benchmark (ignored): the hand-written band LDLᵀ against faer's sparse
