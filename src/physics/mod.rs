@@ -12,3 +12,4 @@ pub mod oscillator;
 pub mod reynolds;
 pub mod short_bearing;
 pub mod skirt;
+pub mod skirt_film;

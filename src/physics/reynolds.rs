@@ -883,19 +883,20 @@ impl Reynolds {
     /// ∫∫ (h/2) ∂p/∂x dA: the Poiseuille part of the shear, equal on both
     /// surfaces (τ = ∓µΔU/h − (h/2)∂p/∂x). Midpoint rule on the x-faces.
     pub fn poiseuille_shear_integral(&self) -> f64 {
-        self.weighted_poiseuille_shear_integral(|_| 1.0)
+        self.weighted_poiseuille_shear_integral(&self.p, |_| 1.0)
     }
 
-    /// ∫∫ f (h/2) ∂p/∂x dA with a factor f per east x-face, given by the
-    /// index of the face's west node (e.g. the Patir–Cheng φfp of the face).
-    pub fn weighted_poiseuille_shear_integral(&self, f: impl Fn(usize) -> f64) -> f64 {
+    /// ∫∫ f (h/2) ∂q/∂x dA of a nodal field q (the pressure, or a pressure
+    /// sensitivity) with a factor f per east x-face, given by the index of
+    /// the face's west node (e.g. the Patir–Cheng φfp of the face).
+    pub fn weighted_poiseuille_shear_integral(&self, q: &[f64], f: impl Fn(usize) -> f64) -> f64 {
         let mut s = 0.0;
         for i in 0..self.nxn {
             for j in 0..self.nzn {
                 let k = i * self.nzn + j;
                 let e = self.nb[k][1];
                 if e != NONE {
-                    s += f(k) * 0.5 * self.hx[k] * (self.p[e as usize] - self.p[k]) * self.qz[j];
+                    s += f(k) * 0.5 * self.hx[k] * (q[e as usize] - q[k]) * self.qz[j];
                 }
             }
         }
