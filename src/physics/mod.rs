@@ -13,3 +13,4 @@ pub mod piston_dynamics;
 pub mod reynolds;
 pub mod short_bearing;
 pub mod skirt;
+pub mod skirt_film;
