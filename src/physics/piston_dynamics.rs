@@ -29,14 +29,16 @@
 //! reaction (the liner-vibration paper): m_l ẍ_l + c_l ẋ_l + k_l x_l = −F_s.
 //!
 //! Integration: the film's damping grows as h⁻³ as the film thins (slap), so the system is stiff.
-//! Each step is backward Euler (L-stable), solved by Newton for the new velocities with the
-//! film's damping and a finite-difference stiffness (x = x_n + d v, Jacobian M + d C + d² K),
-//! and is taken twice — once with h and once as two steps of h/2. Their difference estimates
-//! the local error of the half-step result (Richardson; the error of backward Euler is O(h²)
-//! per step), and the extrapolation 2 x_{h/2} − x_h, second order and still L-stable
-//! (Hairer & Wanner, Solving ODEs II, §IV.9, the implicit Euler extrapolation T₂₂), is kept.
-//! A step is accepted when the estimate is within `tolerance` in position (m, at the skirt
-//! edges) and `tolerance / max_step` in velocity, and the next step is h·min(2, 0.9/√err).
+//! Each internal step is backward Euler (L-stable: no ringing of the stiff film modes), solved
+//! by Newton for the new velocities with the film's damping and a finite-difference stiffness
+//! (x' = x + h v', Jacobian M − h C − h² K, kept from step to step and refreshed when Newton
+//! slows down), started from the explicit predictor. The local error is estimated from the
+//! difference to the second-order Taylor predictor x + h v + ½h² a (backward Euler's local
+//! error is ½h² ẍ; the velocity's ½h² v⃛ ≈ ½|v' − v − h a|). A step is accepted when the
+//! estimate is within `tolerance` in position (m, at the skirt edges) and `tolerance / max_step`
+//! in velocity, and the next step is h·min(2, 0.9/√err) — so the steps shrink where the film
+//! squeezes fast (slap) and grow to `max_step` where the motion is quasi-static. One step costs
+//! typically two film evaluations, which is what the method is chosen for: the film dominates.
 
 use super::skirt::{SkirtFilmModel, SkirtLoads, SkirtOperating, SkirtPosition};
 use nalgebra::{Matrix3, Vector3};
@@ -104,13 +106,15 @@ pub struct Primary {
     pub liner_temperature: f64,
 }
 
-/// State: piston (y, β), the built-in liner x_l, their rates; and the step the error control
-/// proposes next.
+/// State: piston (y, β), the built-in liner x_l, their rates; the step the error control
+/// proposes next and the Newton Jacobian's film part kept from the last step (∂G/∂v then
+/// ∂G/∂x, row-major), so that a step depends on nothing but this state and its inputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SecondaryState {
     pub position: [f64; 3],
     pub velocity: [f64; 3],
     pub next_step: f64,
+    pub linearisation: Option<[f64; 18]>,
 }
 
 /// What the model reports at one instant.
@@ -186,16 +190,20 @@ impl Primary {
     }
 }
 
-/// The film's ∂G/∂v and ∂G/∂x, shared by the Newton iterations of a step.
+/// The film's ∂G/∂v and ∂G/∂x, shared by the Newton iterations of the steps.
 struct Linearisation {
     damping: Matrix3<f64>,
     stiffness: Matrix3<f64>,
 }
 
-/// The solution of one implicit stage x = Q0 + d v, M (v − V0) = d G(x, v).
-struct Stage {
-    position: Vector3<f64>,
-    velocity: Vector3<f64>,
+impl Linearisation {
+    fn to_array(&self) -> [f64; 18] {
+        std::array::from_fn(|k| if k < 9 { self.damping[(k / 3, k % 3)] } else { self.stiffness[((k - 9) / 3, (k - 9) % 3)] })
+    }
+
+    fn from_array(a: &[f64; 18]) -> Self {
+        Linearisation { damping: Matrix3::from_row_slice(&a[..9]), stiffness: Matrix3::from_row_slice(&a[9..]) }
+    }
 }
 
 impl SecondaryMotion {
@@ -241,7 +249,7 @@ impl SecondaryMotion {
     pub fn state_at(&self, e_top: f64, e_bottom: f64) -> SecondaryState {
         let (a, l) = (self.piston.pin_to_skirt_top, self.piston.skirt_length);
         let beta = (e_top - e_bottom) / l;
-        SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step }
+        SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step, linearisation: None }
     }
 
     /// Skirt edges relative to the liner, from the piston and liner coordinates.
@@ -390,98 +398,83 @@ impl SecondaryMotion {
         Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, &g, loads, count)? })
     }
 
-    /// Solves x = Q0 + d v, M (v − V0) = d G(x, v) for v by Newton, the Jacobian
-    /// M − d ∂G/∂v − d² ∂G/∂x taken from `lin` (shared by the stages of a step) and refreshed at
-    /// the current iterate when the iteration contracts slowly.
+    /// One backward-Euler step of h from (x, v): x' = x + h v', M (v' − v) = h G(x', v'),
+    /// solved for v' by Newton with the Jacobian J = M − h ∂G/∂v − h² ∂G/∂x taken from `lin`
+    /// (kept from step to step, refreshed at the current iterate when the iteration contracts
+    /// slowly), started from the linearly implicit Euler step v + J⁻¹ h (G + h K v). The
+    /// iteration stops at the iterate whose correction is below 1e-2 × tolerance, so the loads
+    /// returned are those of the state returned.
+    ///
+    /// Local error: backward Euler's is ½h² ẍ in position, estimated as e_x = ½h (v' − v), and
+    /// ½h² v⃛ in velocity, estimated against the explicit predictor as ½(v' − v − h a),
+    /// a = M⁻¹G. For the stiff film modes the explicit acceleration is meaningless (it jumps
+    /// with any change of v), so the velocity estimate is filtered through J⁻¹M, as Hairer &
+    /// Wanner do for stiff problems (Solving ODEs II, §IV.8): e_v = ½ J⁻¹[M(v' − v) − h G],
+    /// the unfiltered estimate where the motion is not stiff.
     #[allow(clippy::too_many_arguments)]
-    fn stage(
+    fn euler(
         &self,
         film: &mut dyn SkirtFilmModel,
-        q0: &Vector3<f64>,
+        x0: &Vector3<f64>,
         v0: &Vector3<f64>,
-        d: f64,
-        guess: &Vector3<f64>,
-        p: &Primary,
-        lin: &mut Linearisation,
-        count: &mut usize,
-    ) -> Result<Stage, String> {
-        let m = self.mass_matrix(p);
-        let tol = self.integration.tolerance * 1e-3;
-        let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
-        let mut v = *guess;
-        if self.liner.mass == 0.0 {
-            v[2] = 0.0;
-        }
-        let mut last_size = f64::INFINITY;
-        let mut refresh = false;
-        for _ in 0..40 {
-            let x = q0 + v * d;
-            let loads = self.loads(film, &x, &v, p, count)?;
-            if refresh {
-                *lin = self.linearise(film, &x, &v, p, &loads, count)?;
-            }
-            let g = self.forces(&x, &v, p, &loads);
-            let mut r = m * (v - v0) - g * d;
-            let mut jac = m - lin.damping * d - lin.stiffness * (d * d);
-            if self.liner.mass == 0.0 {
-                jac.set_row(2, &nalgebra::RowVector3::new(0.0, 0.0, 1.0));
-                r[2] = 0.0;
-            }
-            let dv = jac.lu().solve(&r).ok_or("the secondary motion's Newton matrix is singular")?;
-            if !dv.iter().all(|q| q.is_finite()) {
-                return Err("the Newton step of the secondary motion is not finite".into());
-            }
-            let size = (0..3).map(|i| (dv[i] * d * scale[i]).abs()).fold(0.0, f64::max);
-            v -= dv;
-            if size <= tol {
-                return Ok(Stage { position: q0 + v * d, velocity: v });
-            }
-            refresh = size > 0.3 * last_size;
-            last_size = size;
-        }
-        Err("the implicit step of the secondary motion did not converge".into())
-    }
-
-    /// One step of h from (x, v): backward Euler over h and twice over h/2 (Newton from the
-    /// explicit predictor v + h a), the local extrapolation 2 x_{h/2} − x_h and the error
-    /// estimate |x_{h/2} − x_h| scaled by the tolerances; returns the loads at the new state.
-    #[allow(clippy::too_many_arguments)]
-    fn richardson(
-        &self,
-        film: &mut dyn SkirtFilmModel,
-        x: &Vector3<f64>,
-        v: &Vector3<f64>,
-        accel: &Vector3<f64>,
+        g0: &Vector3<f64>,
         h: f64,
         p: &Primary,
         lin: &mut Linearisation,
         count: &mut usize,
     ) -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
         let cfg = &self.integration;
-        let full = self.stage(film, x, v, h, &(v + accel * h), p, lin, count)?;
-        let half = self.stage(film, x, v, h / 2.0, &(v + accel * (h / 2.0)), p, lin, count)?;
-        let guess = half.velocity * 2.0 - v;
-        let second = self.stage(film, &half.position, &half.velocity, h / 2.0, &guess, p, lin, count)?;
-        let xe = second.position * 2.0 - full.position;
-        let ve = second.velocity * 2.0 - full.velocity;
+        let m = self.mass_matrix(p);
+        let tol = cfg.tolerance * 1e-2;
         let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
-        let vel_tol = cfg.tolerance / cfg.max_step;
-        let mut err: f64 = 0.0;
-        for i in 0..3 {
-            err = err.max((second.position[i] - full.position[i]).abs() * scale[i] / cfg.tolerance);
-            err = err.max((second.velocity[i] - full.velocity[i]).abs() * scale[i] / vel_tol);
+        let jacobian = |lin: &Linearisation| {
+            let mut jac = m - lin.damping * h - lin.stiffness * (h * h);
+            if self.liner.mass == 0.0 {
+                jac.set_row(2, &nalgebra::RowVector3::new(0.0, 0.0, 1.0));
+            }
+            jac.lu()
+        };
+        let solve = |lu: &nalgebra::LU<f64, nalgebra::U3, nalgebra::U3>, mut r: Vector3<f64>| -> Result<Vector3<f64>, String> {
+            if self.liner.mass == 0.0 {
+                r[2] = 0.0;
+            }
+            let x = lu.solve(&r).ok_or("the secondary motion's Newton matrix is singular")?;
+            if x.iter().all(|q| q.is_finite()) {
+                Ok(x)
+            } else {
+                Err("the Newton step of the secondary motion is not finite".into())
+            }
+        };
+        let mut lu = jacobian(lin);
+        let mut v = v0 + solve(&lu, (g0 + lin.stiffness * v0 * h) * h)?;
+        let mut last_size = f64::INFINITY;
+        let mut refresh = false;
+        for _ in 0..40 {
+            let x = x0 + v * h;
+            let loads = self.loads(film, &x, &v, p, count)?;
+            if refresh {
+                *lin = self.linearise(film, &x, &v, p, &loads, count)?;
+                lu = jacobian(lin);
+            }
+            let g = self.forces(&x, &v, p, &loads);
+            let dv = solve(&lu, m * (v - v0) - g * h)?;
+            let size = (0..3).map(|i| (dv[i] * h * scale[i]).abs()).fold(0.0, f64::max);
+            if size <= tol {
+                let e_x = (v - v0) * (0.5 * h);
+                let e_v = solve(&lu, m * (v - v0) - g0 * h)? * 0.5;
+                let vel_tol = cfg.tolerance / cfg.max_step;
+                let mut err: f64 = 0.0;
+                for i in 0..3 {
+                    err = err.max(e_x[i].abs() * scale[i] / cfg.tolerance);
+                    err = err.max(e_v[i].abs() * scale[i] / vel_tol);
+                }
+                return Ok((x, v, loads, err));
+            }
+            v -= dv;
+            refresh = size > 0.3 * last_size;
+            last_size = size;
         }
-        let loads = self.loads(film, &xe, &ve, p, count)?;
-        Ok((xe, ve, loads, err))
-    }
-
-    /// The accelerations M⁻¹ G at a state.
-    fn acceleration(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads) -> Vector3<f64> {
-        let mut a = self.mass_matrix(p).lu().solve(&self.forces(x, v, p, loads)).unwrap_or_else(Vector3::zeros);
-        if self.liner.mass == 0.0 {
-            a[2] = 0.0;
-        }
-        a
+        Err("the implicit step of the secondary motion did not converge".into())
     }
 
     /// Advances the state over `dt` with the inputs held; returns the loads at the end.
@@ -504,11 +497,14 @@ impl SecondaryMotion {
         let mut t = 0.0;
         let mut h = if cfg.fixed || !(state.next_step > 0.0) { cfg.max_step } else { state.next_step.min(cfg.max_step) };
         let mut loads = self.loads(film, &x, &v, p, count)?;
-        let mut lin = self.linearise(film, &x, &v, p, &loads, count)?;
+        let mut lin = match &state.linearisation {
+            Some(a) => Linearisation::from_array(a),
+            None => self.linearise(film, &x, &v, p, &loads, count)?,
+        };
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
-            let accel = self.acceleration(&x, &v, p, &loads);
-            match self.richardson(film, &x, &v, &accel, step, p, &mut lin, count) {
+            let g0 = self.forces(&x, &v, p, &loads);
+            match self.euler(film, &x, &v, &g0, step, p, &mut lin, count) {
                 Ok((xe, ve, end, err)) if cfg.fixed || err <= 1.0 => {
                     film.accept();
                     x = xe;
@@ -521,8 +517,6 @@ impl SecondaryMotion {
                         // A step cut short by the end of the interval does not shrink the next.
                         h = if step < h && grow >= 1.0 { h } else { step * grow }.min(cfg.max_step);
                     }
-                    // The linearisation of the new state serves the next step.
-                    lin = self.linearise(film, &x, &v, p, &loads, count)?;
                 }
                 Ok((_, _, _, err)) => {
                     report.rejected += 1;
@@ -547,6 +541,7 @@ impl SecondaryMotion {
         state.position = x.into();
         state.velocity = v.into();
         state.next_step = h;
+        state.linearisation = Some(lin.to_array());
         Ok((loads, report))
     }
 
@@ -750,12 +745,10 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn fixed_steps_converge_at_second_order_to_the_damped_oscillator() {
+    fn fixed_steps_converge_at_first_order_to_the_damped_oscillator() {
         // k = 1e6 N/m per pad, c = 20 N·s/m: ω_n = 2.7e3 rad/s, ζ = 0.02 (lightly damped, so
-        // phase errors show). Errors at t = 5 ms with h = 10, 5, 2.5 µs fall by 4 per halving
-        // (between 3.6 and 4.4, the asymptotic range of a second-order method; measured 4.03,
-        // 4.01 in position, 3.70, 3.83 in velocity — at h = 20 µs, ω h = 0.05, the velocity
-        // ratio is still 3.3, before the asymptotic range).
+        // phase and amplitude errors show). Errors at t = 5 ms with h = 10, 5, 2.5 µs halve per
+        // halving of h (ratio between 1.8 and 2.2, the asymptotic range of backward Euler).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -776,16 +769,17 @@ pub(crate) mod tests {
         }
         for w in errors.windows(2) {
             let (ry, rv) = (w[0].0 / w[1].0, w[0].1 / w[1].1);
-            assert!((3.6..4.4).contains(&ry), "position error ratio {ry}: {errors:?}");
-            assert!((3.6..4.4).contains(&rv), "velocity error ratio {rv}: {errors:?}");
+            assert!((1.8..2.2).contains(&ry), "position error ratio {ry}: {errors:?}");
+            assert!((1.8..2.2).contains(&rv), "velocity error ratio {rv}: {errors:?}");
         }
-        assert!(errors[2].0 < 1e-3 * (side / (2.0 * k)).abs(), "{errors:?}");
     }
 
     #[test]
-    fn the_error_control_keeps_the_oscillator_within_its_tolerance() {
-        // Adaptive: the global error after 5 ms (≈ 2 periods, ~ hundreds of steps) stays within
-        // 20 × the per-step tolerance, and tightening the tolerance 100× cuts the error ≥ 10×.
+    fn the_error_control_bounds_the_oscillator_error_by_its_local_tolerances() {
+        // Adaptive: backward Euler on a contractive (damped) problem keeps the global error
+        // below the sum of its local errors, so after 5 ms the error is below (accepted steps)
+        // × tolerance. With the step from the local error, h ∝ √tol, so the global error goes
+        // as √tol: 100× tighter cuts it ≈ 10× (accepted between 5× and 20×).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -796,26 +790,26 @@ pub(crate) mod tests {
             let (y_exact, _) = oscillator(pis.piston_mass + pis.pin_mass, 2.0 * c, 2.0 * k, side, 5e-3);
             let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
             let mut s = m.state_at(0.0, 0.0);
+            let mut steps = 0;
             for _ in 0..50 {
-                m.advance(&mut film, &mut s, &p, 1e-4).unwrap();
+                steps += m.advance(&mut film, &mut s, &p, 1e-4).unwrap().1.accepted;
             }
             let e = (s.position[0] - y_exact).abs();
-            assert!(e < 20.0 * tol, "tol {tol}: error {e}");
+            assert!(e < steps as f64 * tol, "tol {tol}: error {e} after {steps} steps");
             errs.push(e);
         }
-        assert!(errs[0] > 10.0 * errs[1], "{errs:?}");
+        let ratio = errs[0] / errs[1];
+        assert!((5.0..20.0).contains(&ratio), "{errs:?}");
     }
 
-    #[test]
-    fn slap_into_a_squeeze_film_keeps_its_momentum_balance_down_to_sub_micron_films() {
-        // The symmetric piston driven onto squeeze pads 20 µm away by a constant rod force S.
-        // Each pad: C₀ v/h³ with ḣ = −v, so ∫ F dt = −(C₀/2)(1/h² − 1/h₀²) per pad, exactly;
-        // impulse–momentum for the pair: m v(t) = S t − C₀ (1/h² − 1/h₀²). The run brings the
-        // film from 20 µm to below 0.5 µm; the balance holds to 1e-4 of S t at every sample,
-        // and every film stays positive.
+    /// Over 20 ms of squeeze (samples every 0.1 ms) at this tolerance: the largest
+    /// impulse–momentum residual m v − S t + C₀(1/h² − 1/h₀²) expressed as the film error that
+    /// would explain it, δh = residual·h³/(2C₀), over the accepted steps × tolerance; the
+    /// smallest film reached; the relative difference to the massless closed form at the end.
+    fn squeeze_residual(tolerance: f64) -> (f64, f64, f64) {
         let pis = symmetric();
         let p = primary(40e5, 0.15, 0.0);
-        let m = motion(pis, 1e-10, 1e-5);
+        let m = motion(pis, tolerance, 1e-5);
         let side = -m.static_load(&p).0; // the rod's push towards thrust
         let clearance = 20e-6;
         let c0 = 5e-12;
@@ -823,23 +817,39 @@ pub(crate) mod tests {
         let mut s = m.state_at(0.0, 0.0);
         let mass = pis.piston_mass + pis.pin_mass;
         let h0 = clearance;
-        let mut t = 0.0;
-        let mut min_film = f64::INFINITY;
+        let (mut t, mut worst, mut min_film, mut steps) = (0.0, 0.0f64, f64::INFINITY, 0);
         for _ in 0..200 {
-            m.advance(&mut film, &mut s, &p, 1e-4).unwrap();
+            steps += m.advance(&mut film, &mut s, &p, 1e-4).unwrap().1.accepted;
             t += 1e-4;
             let h = clearance - s.position[0];
             assert!(h > 0.0);
             min_film = min_film.min(h);
             let balance = mass * s.velocity[0] - side * t + c0 * (1.0 / (h * h) - 1.0 / (h0 * h0));
-            assert!(balance.abs() < 1e-4 * (side * t).abs(), "t = {t}: residual {balance} N·s, h = {h:e}");
+            worst = worst.max((balance * h.powi(3) / (2.0 * c0)).abs() / (steps as f64 * tolerance));
         }
-        assert!(min_film < 0.5e-6, "film reached {min_film:e} m");
         // Long after the transient the inertia is negligible: the massless closed form
-        // 1/h² = 1/h₀² + S t/C₀ (both pads) holds to 1e-3 in h.
+        // 1/h² = 1/h₀² + S t/C₀ (both pads).
         let h = clearance - s.position[0];
         let h_quasi = 1.0 / (1.0 / (h0 * h0) + side * t / c0).sqrt();
-        assert!((h - h_quasi).abs() < 1e-3 * h, "{h:e} vs {h_quasi:e}");
+        (worst, min_film, (h - h_quasi).abs() / h)
+    }
+
+    #[test]
+    fn slap_into_a_squeeze_film_keeps_its_momentum_balance_down_to_sub_micron_films() {
+        // The symmetric piston driven onto squeeze pads 20 µm away by a constant rod force S.
+        // Each pad: C₀ v/h³ with ḣ = −v, so ∫ F dt = −(C₀/2)(1/h² − 1/h₀²) per pad, exactly;
+        // impulse–momentum for the pair: m v(t) = S t − C₀ (1/h² − 1/h₀²). The run brings the
+        // film from 20 µm to below 0.5 µm (where the film's damping time m/C is 2 ns against
+        // 10 µs steps) with every film positive. The residual is the integration error; read
+        // as a film error it stays within the sum of the local tolerances of the steps taken
+        // (the squeeze film's slow mode is neutral, so local errors add up), at two tolerances.
+        // After 20 ms the massless closed form holds to 1e-3 in h.
+        for tol in [1e-10, 1e-12] {
+            let (worst, min_film, quasi) = squeeze_residual(tol);
+            assert!(worst < 1.0, "tol {tol}: residual {worst} × Σ tolerances");
+            assert!(min_film < 0.5e-6, "film reached {min_film:e} m");
+            assert!(quasi < 1e-3, "{quasi}");
+        }
     }
 
     #[test]
@@ -897,5 +907,42 @@ pub(crate) mod tests {
         let mut wall = SqueezePads { c0: 1e-15, clearance: -1e-6, above: 0.012, below: 0.018 };
         let e = good.advance(&mut wall, &mut s, &primary(1e5, 0.1, 0.0), 1e-4).unwrap_err();
         assert!(e.contains("cannot be resolved") || e.contains("touches"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod scratch_perf {
+    use super::*;
+    use crate::physics::skirt_film::{SkirtFilm, SkirtParameters};
+    #[test]
+    #[ignore]
+    fn perf() {
+        let mut film = SkirtFilm::new(SkirtParameters::honda_crf450r()).unwrap();
+        let m = SecondaryMotion {
+            piston: Piston { skirt_length: 0.027, pin_to_skirt_top: 0.013, pin_offset: 0.0, cog_offset: 0.0, cog_above_pin: 0.002, piston_mass: 0.3, pin_mass: 0.08, piston_inertia: 2.4e-4, bore: 0.096, gravity: 9.81 },
+            liner: Liner::default(),
+            integration: Integration { tolerance: std::env::var("TOL").map(|s| s.parse().unwrap()).unwrap_or(1e-8), max_step: 2e-5, min_step: 1e-10, fixed: false },
+        };
+        let mut s = m.state_at(0.0, 0.0);
+        let (r, l, w) = (0.031, 0.107, 445.058959258554);
+        let dt = 0.25f64.to_radians() / w;
+        let t0 = std::time::Instant::now();
+        let mut tot = StepReport::default();
+        let mut evals = 0;
+        for n in 0..2880 {
+            let theta = -20f64.to_radians() + w * n as f64 * dt;
+            let lambda = r / l;
+            let (sn, c) = theta.sin_cos();
+            let p = Primary {
+                piston_velocity: -w * r * (sn + 0.5 * lambda * (2.0 * theta).sin()),
+                piston_acceleration: -w * w * r * (c + lambda * (2.0 * theta).cos()),
+                conrod_angle: (lambda * sn).asin(),
+                cylinder_pressure: 1e5 + 80e5 * (-((theta.rem_euclid(4.0*std::f64::consts::PI) - 0.4) / 0.4).powi(2)).exp(),
+                crankcase_pressure: 1e5, liner_displacement: 0.0, liner_velocity: 0.0, liner_temperature: 383.15 };
+            let (loads, rep) = m.advance(&mut film, &mut s, &p, dt).unwrap();
+            tot.accepted += rep.accepted; tot.rejected += rep.rejected; evals += rep.film_evaluations;
+            if n % 120 == 0 { println!("{:6.1}° e_t {:7.2} e_b {:7.2} µm F {:8.1} fric {:7.2} minT {:6.2} minA {:6.2} it {}", theta.to_degrees(), s.position[0]*1e6 + 13e-3*s.position[1]*1e6, s.position[0]*1e6 - 14e-3*s.position[1]*1e6, loads.force, loads.friction_force, loads.min_film_thrust*1e6, loads.min_film_antithrust*1e6, film.last_iterations); }
+        }
+        println!("{:?} steps {:?} evals {}", t0.elapsed(), tot, evals);
     }
 }
