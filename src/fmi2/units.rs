@@ -52,6 +52,7 @@ pub static UNITS: &[UnitDef] = &[
     UnitDef { name: "Pa.s", base: b(1, -1, -1, 0, 0), display: &[d("mPa.s", 1e3)] },
     UnitDef { name: "W", base: b(1, 2, -3, 0, 0), display: &[d("kW", 1e-3)] },
     UnitDef { name: "J", base: b(1, 2, -2, 0, 0), display: &[d("mJ", 1e3)] },
+    UnitDef { name: "1/K", base: b(0, 0, 0, -1, 0), display: &[] },
     UnitDef {
         name: "K",
         base: b(0, 0, 0, 1, 0),
