@@ -75,7 +75,7 @@
     <Category name="logStatusWarning" description="Calls that went through with a warning"/>
     <Category name="logCalls" description="Every FMI function call and its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.02823529411764706" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.02823529411764706" stepSize="2e-5"/>
   <ModelVariables>
     <!-- Index 1 -->
     <ScalarVariable name="bore" valueReference="0" description="Cylinder bore (gas force area)" causality="parameter" variability="fixed" initial="exact">

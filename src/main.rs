@@ -674,6 +674,45 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         Ok(())
     })?;
     json_line("crank_train_step_us", crank_step, "us");
+
+    // PistonSkirt (secondary motion + skirt film): one four-stroke cycle of the FMU at its
+    // default settings (the CRF450R skirt, its default step), driven by the CrankTrain's
+    // kinematics and pressure for honda_crf450r_4250.ssv recorded first at the same step; the
+    // CrankTrain is not in the timing. Three cycles timed, the median printed.
+    let skirt_fmu = Fmu::load(&fmu_dir.join("PistonSkirt.fmu"))?;
+    let skirt_step = 2e-5; // the DefaultExperiment step of modelDescription/PistonSkirt.xml
+    let crf = tribodyn::master::ssv::ParameterSet::read(Path::new("fmu/systems/honda_crf450r_4250.ssv"))?;
+    let mut crf_crank = Slave::instantiate(&crank, "bench_crf_crank")?;
+    crf_crank.apply(&crf)?;
+    crf_crank.initialize(0.0)?;
+    let kinematic_names = ["piston_position", "piston_velocity", "piston_acceleration", "conrod_angle", "cylinder_pressure"];
+    let kinematic_vrs = value_refs(&crank, &kinematic_names)?;
+    let crf_speed = 445.058959258554;
+    let skirt_steps = (4.0 * std::f64::consts::PI / crf_speed / skirt_step).round() as usize;
+    let mut recorded = Vec::with_capacity(skirt_steps);
+    for n in 0..skirt_steps {
+        let mut k = [0.0; 5];
+        crf_crank.get_real(&kinematic_vrs, &mut k)?;
+        recorded.push(k);
+        crf_crank.do_step(n as f64 * skirt_step, skirt_step)?;
+    }
+    let skirt_inputs = value_refs(&skirt_fmu, &kinematic_names)?;
+    let skirt_friction = value_refs(&skirt_fmu, &["friction_force"])?;
+    let mut cycles = Vec::new();
+    for run in 0..3 {
+        let mut skirt = Slave::instantiate(&skirt_fmu, &format!("bench_skirt{run}"))?;
+        skirt.initialize(0.0)?;
+        let start = std::time::Instant::now();
+        let mut f = [0.0];
+        for (n, k) in recorded.iter().enumerate() {
+            skirt.set_real(&skirt_inputs, k)?;
+            skirt.do_step(n as f64 * skirt_step, skirt_step)?;
+            skirt.get_real(&skirt_friction, &mut f)?;
+            sink += f[0];
+        }
+        cycles.push(start.elapsed().as_secs_f64());
+    }
+    json_line("skirt_cycle_s", median(cycles), "s");
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }

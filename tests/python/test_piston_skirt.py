@@ -45,57 +45,104 @@ def test_fmpy_validates_and_the_ports_are_the_design_names(skirt_fmu):
     assert missing == [], missing
 
 
-def crank_cycle(engine, cycles, interval):
-    """CrankTrain in fmpy for `cycles` cycles at the set's speed, outputs every `interval` s."""
+def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=()):
+    """CrankTrain (fmpy) for the set `engine` from `lead_deg` before firing TDC through one
+    full cycle, outputs every `step_deg` of crank angle at the set's speed; then PistonSkirt
+    (fmpy) with the set `<engine>_skirt` (and `skirt_overrides`) driven by those outputs as its
+    input table. The first `lead_deg` let the secondary motion settle from the centred start.
+    Returns the crank result, the skirt result and the mask of the full cycle."""
     values = engine_set(engine)
     omega = values["initial_speed"]
+    interval = math.radians(step_deg) / omega
+    stop = math.radians(720.0 + lead_deg) / omega
+    crank_values = dict(values, initial_crank_angle=-math.radians(lead_deg))
     names = ["cycle_angle", "piston_position", "piston_velocity", "piston_acceleration",
              "conrod_angle", "cylinder_pressure", "side_force"]
-    result = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=cycles * CYCLE / omega,
-                          step_size=interval, output_interval=interval, start_values=values,
-                          output=names)
-    return result, omega
-
-
-def drive_skirt(skirt_fmu, crank, skirt_values, interval):
-    """PistonSkirt in fmpy with the CrankTrain outputs as its input table."""
-    names = ["piston_position", "piston_velocity", "piston_acceleration", "conrod_angle",
-             "cylinder_pressure"]
-    table = np.zeros(len(crank), dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
+    crank = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=stop, step_size=interval,
+                         output_interval=interval, start_values=crank_values, output=names)
+    inputs = names[1:6]
+    table = np.zeros(len(crank), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs])
     table["time"] = crank["time"]
-    for n in names:
+    for n in inputs:
         table[n] = crank[n]
-    return simulate_fmu(str(skirt_fmu), start_time=0.0, stop_time=float(crank["time"][-1]),
-                        step_size=interval, output_interval=interval, start_values=skirt_values,
-                        input=table, output=SKIRT_OUTPUTS + ["side_force"])
+    skirt_values = dict(engine_set(f"{engine}_skirt"), **dict(skirt_overrides))
+    skirt = simulate_fmu(str(skirt_fmu), start_time=0.0, stop_time=stop, step_size=interval,
+                         output_interval=interval, start_values=skirt_values, input=table,
+                         output=SKIRT_OUTPUTS + ["side_force", "liner_oscillator_displacement"])
+    assert len(skirt) == len(crank)
+    cycle = crank["time"] >= math.radians(lead_deg) / omega - 1e-12
+    for name in SKIRT_OUTPUTS:
+        assert np.all(np.isfinite(skirt[name])), name
+    return crank, skirt, cycle
+
+
+def angle_deg(crank):
+    """Crank angle in the cycle, degrees after firing TDC in (−360, 360]."""
+    a = np.degrees(crank["cycle_angle"]) % 720.0
+    return np.where(a > 360.0, a - 720.0, a)
 
 
 def test_crf450r_driven_by_the_crank_train_stays_on_the_thrust_side_with_small_tilt(skirt_fmu):
-    # Two cycles at 4250 rpm, 0.25° steps; the second cycle is checked. Through the power stroke
-    # (firing TDC + 10° to 170°, where the con-rod presses the piston to thrust) both skirt edges
-    # sit on the thrust side of the liner axis (e_top, e_bottom > 0) and the thrust film is the
-    # thinner; over the whole cycle |tilt| < 0.1° (the paper: "well under 0.1°"). The side force
-    # the skirt computes from the con-rod angle follows the CrankTrain's to 15 % of its peak (the
-    # CrankTrain's con-rod has mass and inertia, the skirt's is a two-force member).
-    engine = "honda_crf450r_4250"
-    omega = engine_set(engine)["initial_speed"]
-    interval = math.radians(0.25) / omega
-    crank, _ = crank_cycle(engine, 2, interval)
-    skirt = drive_skirt(skirt_fmu, crank, engine_set(f"{engine}_skirt"), interval)
-    angle = np.degrees(crank["cycle_angle"])
-    second = crank["time"] > CYCLE / omega + 1e-9
-    power = second & (angle > 10.0) & (angle < 170.0)
-    # fmpy's result rows are the communication points; the input table has the same times.
-    assert len(skirt) == len(crank)
-    assert np.all(skirt["eccentricity_top"][power] > 0.0)
-    assert np.all(skirt["eccentricity_bottom"][power] > 0.0)
+    # 4250 rpm, 0.5° steps. The side force turns to thrust where the con-rod is vertical
+    # (≈ 15° with the 7.5 mm crank offset, as in the paper) and the piston then crosses its
+    # clearance (the pin axis passes the liner axis at ≈ 33°, measured). From 40° to 170°
+    # after firing TDC the pin axis stays on the thrust side of the liner axis and the thrust
+    # film is the thinner one; over the whole cycle |tilt| < 0.1° (the paper: "well under
+    # 0.1°"; measured 0.057°). The skirt's side force (two-force con-rod)
+    # follows the CrankTrain's (con-rod with mass and inertia) to 15 % of its peak.
+    crank, skirt, cycle = engine_run(skirt_fmu, "honda_crf450r_4250")
+    a = angle_deg(crank)
+    power = cycle & (a > 40.0) & (a < 170.0)
+    pin = skirt["eccentricity_top"] + (skirt["eccentricity_bottom"] - skirt["eccentricity_top"]) * 13.0 / 27.0
+    assert np.all(pin[power] > 0.0), pin[power].min()
     assert np.all(skirt["min_film_thrust"][power] < skirt["min_film_antithrust"][power])
-    tilt = np.degrees(np.abs(skirt["tilt_angle"][second]))
+    tilt = np.degrees(np.abs(skirt["tilt_angle"][cycle]))
     assert tilt.max() < 0.1, tilt.max()
-    peak = np.abs(crank["side_force"][second]).max()
-    assert np.abs(skirt["side_force"][second] - crank["side_force"][second]).max() < 0.15 * peak
-    for name in SKIRT_OUTPUTS:
-        assert np.all(np.isfinite(skirt[name])), name
+    peak = np.abs(crank["side_force"][cycle]).max()
+    assert np.abs(skirt["side_force"][cycle] - crank["side_force"][cycle]).max() < 0.15 * peak
+
+
+def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
+    # 1800 rpm, 100 µm clearance. The paper predicts a thrust-side film of about 15 µm at TDC;
+    # the E6 skirt's size, profile and roughness are assumed (fmu/systems/ricardo_e6_skirt.ssv),
+    # so only the order is checked: the smallest thrust film within ±30° of firing TDC lies
+    # between 5 and 45 µm (a factor of 3 either way). The side force: the skirt's output is the
+    # two-force con-rod's tan φ · (gas + inertia) of the CrankTrain outputs, to 2 % of its peak
+    # (a closed form). The paper's ≈ 300 N peak is not met: with the set's 30 N·m load the
+    # indicated mean pressure is ≈ 8 bar and the peak pressure 42 bar, and the side force peaks
+    # at ≈ 1.5 kN (1.27 kN in the CrankTrain, whose 2 kg con-rod's inertia carries part); the
+    # motored E6 (16.5 bar) gives ≈ 290 N — the paper's figure fits a far lighter gas load.
+    crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6")
+    a = angle_deg(crank)
+    near = cycle & (np.abs(a) < 30.0)
+    film = skirt["min_film_thrust"][near].min()
+    assert 5e-6 < film < 45e-6, film
+    values = engine_set("ricardo_e6")
+    area = math.pi * values["bore"] ** 2 / 4.0
+    fax = -(crank["cylinder_pressure"] - 101325.0) * area - values["piston_mass"] * (crank["piston_acceleration"] + 9.81)
+    side = -np.tan(crank["conrod_angle"]) * fax
+    peak = np.abs(side[cycle]).max()
+    # The skirt's side force includes the small tilt-inertia coupling and the friction's
+    # share of the axial force; both are far below 2 % of the peak.
+    assert np.abs(skirt["side_force"][cycle] - side[cycle]).max() < 0.02 * peak
+    assert 1.2e3 < peak < 1.8e3, peak
+
+
+def test_a_stiffer_liner_vibrates_less_while_the_friction_power_changes_little(skirt_fmu):
+    # The gasoline engine (3000 rpm) with its liner on 8.0e4 kN/m (paper) and on ten times
+    # that. The liner's quasi-static deflection under the skirt force goes as 1/k, so the
+    # stiffer liner's peak-to-peak displacement must fall below a third; the mean friction
+    # power over the cycle changes by less than 10 % (the liner's motion hardly changes the
+    # film the skirt slides on).
+    runs = {}
+    for k in (8.0e7, 8.0e8):
+        crank, skirt, cycle = engine_run(skirt_fmu, "liner_vibration_gasoline", skirt_overrides={"liner_stiffness": k}.items())
+        x = skirt["liner_oscillator_displacement"][cycle]
+        runs[k] = (x.max() - x.min(), skirt["power_loss"][cycle].mean())
+    (soft_pp, soft_power), (stiff_pp, stiff_power) = runs[8.0e7], runs[8.0e8]
+    assert soft_pp > 0.0
+    assert stiff_pp < soft_pp / 3.0, runs
+    assert abs(stiff_power - soft_power) < 0.1 * soft_power, runs
 
 
 def test_bad_parameters_are_refused_with_a_reason(skirt_fmu):

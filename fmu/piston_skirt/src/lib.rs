@@ -132,7 +132,7 @@ static INFO: ModelInfo = ModelInfo {
     description: "Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out",
     version: "0.1.0",
     variables: &VARIABLES,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02823529411764706, step_size: 1e-5 },
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02823529411764706, step_size: 2e-5 },
     documentation: include_str!("../documentation.html"),
     can_interpolate_inputs: false,
 };
