@@ -881,6 +881,50 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn on_the_skirt_film_a_constant_side_load_settles_at_the_force_and_moment_balance() {
+        // The real SkirtFilm (CRF450R skirt on a coarse 9 × 13 grid, to keep the debug build
+        // quick) under fixed primary kinematics: sliding at 8 m/s with a constant gas load and
+        // con-rod angle, once towards thrust and once towards anti-thrust. The tilt settles as
+        // a damped oscillation of about 10 ms period; after 60 ms the motion has stopped
+        // (|v| < 1e-7 m/s at the skirt edges) and the generalised forces — film force plus
+        // the con-rod's lateral push (friction's axial share included), film moment plus the
+        // gas and weight moments — vanish to 1e-6 of the side load (× the skirt length).
+        use crate::physics::skirt_film::{SkirtFilm, SkirtParameters};
+        let params = SkirtParameters { nodes_axial: 9, nodes_circumferential: 13, ..SkirtParameters::honda_crf450r() };
+        let pis = Piston {
+            skirt_length: 0.027,
+            pin_to_skirt_top: 0.013,
+            pin_offset: 0.0,
+            cog_offset: 0.0,
+            cog_above_pin: 0.002,
+            piston_mass: 0.3,
+            pin_mass: 0.08,
+            piston_inertia: 2.4e-4,
+            bore: 0.096,
+            gravity: 9.81,
+        };
+        for (pressure, angle) in [(30e5, 0.1), (20e5, -0.12)] {
+            let mut film = SkirtFilm::new(params.clone()).unwrap();
+            let m = motion(pis, 1e-8, 2e-5);
+            let p = Primary { piston_velocity: 8.0, piston_acceleration: 0.0, conrod_angle: angle, cylinder_pressure: pressure, ..primary(0.0, 0.0, 0.0) };
+            let mut s = m.state_at(0.0, 0.0);
+            let mut loads = SkirtLoads::default();
+            for _ in 0..60 {
+                loads = m.advance(&mut film, &mut s, &p, 1e-3).unwrap().0;
+            }
+            let (x, v) = (Vector3::from(s.position), Vector3::from(s.velocity));
+            let g = m.forces(&x, &v, &p, &loads);
+            let side = m.static_load(&p).0.abs();
+            assert!(v[0].abs() + (v[1] * 0.027).abs() < 1e-7, "still moving: {v:?}");
+            assert!(g[0].abs() < 1e-6 * side, "force residual {} of {side} N", g[0]);
+            assert!(g[1].abs() < 1e-6 * side * 0.027, "moment residual {} N·m", g[1]);
+            // The film carries it on the side the con-rod pushes to.
+            let o = m.outputs(&mut film, &s, &p, Some(loads)).unwrap();
+            assert_eq!(o.loads.min_film_thrust < o.loads.min_film_antithrust, angle > 0.0, "{o:?}");
+        }
+    }
+
+    #[test]
     fn bad_parameters_and_inputs_are_refused() {
         let good = motion(piston(), 1e-9, 1e-5);
         assert!(good.validate().is_ok());
