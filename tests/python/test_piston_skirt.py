@@ -50,7 +50,9 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
     full cycle, outputs every `step_deg` of crank angle at the set's speed; then PistonSkirt
     (fmpy) with the set `<engine>_skirt` (and `skirt_overrides`) driven by those outputs as its
     input table. The first `lead_deg` let the secondary motion settle from the centred start.
-    Returns the crank result, the skirt result and the mask of the full cycle."""
+    Returns the crank result, the skirt result and the mask of the full cycle. Row i of the
+    skirt result is the end of the step from row i − 1, over which the inputs of row i − 1
+    were held (fmpy sets the inputs at the step's start)."""
     values = engine_set(engine)
     omega = values["initial_speed"]
     interval = math.radians(step_deg) / omega
@@ -61,7 +63,8 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
     crank = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=stop, step_size=interval,
                          output_interval=interval, start_values=crank_values, output=names)
     inputs = names[1:6]
-    table = np.zeros(len(crank), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs])
+    # The liner stays on the cylinder axis (zero columns); its own oscillator, if any, moves.
+    table = np.zeros(len(crank), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs + ["liner_displacement", "liner_velocity"]])
     table["time"] = crank["time"]
     for n in inputs:
         table[n] = crank[n]
@@ -99,7 +102,8 @@ def test_crf450r_driven_by_the_crank_train_stays_on_the_thrust_side_with_small_t
     tilt = np.degrees(np.abs(skirt["tilt_angle"][cycle]))
     assert tilt.max() < 0.1, tilt.max()
     peak = np.abs(crank["side_force"][cycle]).max()
-    assert np.abs(skirt["side_force"][cycle] - crank["side_force"][cycle]).max() < 0.15 * peak
+    held = cycle[1:]
+    assert np.abs(skirt["side_force"][1:][held] - crank["side_force"][:-1][held]).max() < 0.15 * peak
 
 
 def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
@@ -123,8 +127,10 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     side = -np.tan(crank["conrod_angle"]) * fax
     peak = np.abs(side[cycle]).max()
     # The skirt's side force includes the small tilt-inertia coupling and the friction's
-    # share of the axial force; both are far below 2 % of the peak.
-    assert np.abs(skirt["side_force"][cycle] - side[cycle]).max() < 0.02 * peak
+    # share of the axial force; both are far below 2 % of the peak. Row i of the skirt holds
+    # the inputs of row i − 1.
+    held = cycle[1:]
+    assert np.abs(skirt["side_force"][1:][held] - side[:-1][held]).max() < 0.02 * peak
     assert 1.2e3 < peak < 1.8e3, peak
 
 
