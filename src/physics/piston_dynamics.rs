@@ -402,7 +402,7 @@ impl SecondaryMotion {
     /// solved for v' by Newton with the Jacobian J = M − h ∂G/∂v − h² ∂G/∂x taken from `lin`
     /// (kept from step to step, refreshed at the current iterate when the iteration contracts
     /// slowly), started from the linearly implicit Euler step v + J⁻¹ h (G + h K v). The
-    /// iteration stops at the iterate whose correction is below 1e-2 × tolerance, so the loads
+    /// iteration stops at the iterate whose correction is below 0.1 × tolerance, so the loads
     /// returned are those of the state returned.
     ///
     /// Local error: backward Euler's is ½h² ẍ in position, estimated as e_x = ½h (v' − v), and
@@ -425,7 +425,7 @@ impl SecondaryMotion {
     ) -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
         let cfg = &self.integration;
         let m = self.mass_matrix(p);
-        let tol = cfg.tolerance * 1e-2;
+        let tol = cfg.tolerance * 1e-1;
         let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
         let jacobian = |lin: &Linearisation| {
             let mut jac = m - lin.damping * h - lin.stiffness * (h * h);
