@@ -62,10 +62,11 @@
 //!
 //! µ = µ(T_liner, p, γ̇) per node: Vogel at the liner temperature (the film is taken isothermal
 //! at the liner temperature), the lubricant's pressure law (Roelands for SAE 20W50), Cross
-//! shear thinning at the Couette shear rate γ̇ = |V|/h, and the Dowson–Higginson density. A
-//! pressure-dependent viscosity or density and a compliant skirt make the film nonlinear in p;
-//! it is solved by fixed-point iteration (the deflection under-relaxed) to the tolerance of
-//! [`SkirtParameters::tolerance`].
+//! shear thinning at the Couette shear rate γ̇ = |V|/h, and the Dowson–Higginson density. The
+//! pressure–viscosity law is taken exactly by the reduced pressure q = ∫ρ̂/P dp (`PressureMap`),
+//! in which the equation is linear. The density in the Couette and squeeze terms and a
+//! compliant skirt make the film nonlinear; it is then solved by an Anderson-accelerated
+//! fixed-point iteration to [`SkirtParameters::tolerance`].
 //!
 //! # Contact and friction
 //!
@@ -89,8 +90,8 @@
 //! y = R cosψ the lateral position of the skirt surface, y_pin the pin offset. The damping
 //! ∂(F_y, M)/∂(v_t, v_b) comes from the Swift–Stieber factorisation: for a fixed cavitation set
 //! the discrete film equation is linear in ∂h/∂t, so each squeeze velocity is one extra back
-//! substitution. It is exact for a rigid skirt with a pressure-independent viscosity and
-//! density; otherwise it is the tangent of the last linear solve (viscosity, density and
+//! substitution (dp = (dp/dq) dq). It is exact for a rigid skirt with an incompressible oil
+//! (piezoviscous or not); otherwise it is the tangent of the last linear solve (density and
 //! deflection frozen). The mass-conserving film has no kept factor: its damping is the central
 //! difference of two extra solves per velocity.
 
@@ -252,8 +253,8 @@ pub enum OilSupply {
 pub enum SkirtCompliance {
     Rigid,
     /// The analytic default: a uniform wall of thickness t, modulus E, Poisson ratio ν, each
-    /// axial station bending as a plate strip clamped at the panel's arc ends
-    /// ([`ComplianceMatrix::uniform_wall`]).
+    /// axial station a curved strip clamped at the panel's arc ends, bending on the hoop
+    /// stiffness of the shell ([`ComplianceMatrix::uniform_wall`]).
     UniformWall { thickness: f64, youngs_modulus: f64, poisson_ratio: f64 },
     /// An influence-coefficient matrix from a resource file (e.g. reduced from a finite-element
     /// model), the same for both panels (mirror-symmetric skirt).
@@ -357,18 +358,23 @@ impl ComplianceMatrix {
         s
     }
 
-    /// The analytic default for a uniform skirt wall. Each axial station of the panel is taken as
-    /// a plate strip in cylindrical bending, clamped at the two arc ends (the pin-boss struts)
-    /// and free of its neighbours; the wall's curvature (and so its membrane stiffness) is
-    /// neglected, which errs on the soft side. A line load P (N/m of axial width) at arc
-    /// position a on a strip of span W deflects it at s ≤ a by (Roark, fixed–fixed beam, point
-    /// load, with the plate rigidity D = E t³/(12(1 − ν²)) per unit width)
-    ///   w(s; a) = P (W − a)² s² [3aW − s(3a + W − a)] / (6 D W³),   w(s; a) = w(W − s; W − a) for s > a,
-    /// symmetric in (s, a) (Maxwell–Betti). The node force of a pressure p_j is p_j ds_j per unit
-    /// width (ds_j the node's share of the arc), so C_ij = w(s_i; s_j)|_{P=1} ds_j, coupling only
-    /// the nodes of the same axial station.
-    pub fn uniform_wall(nodes_axial: usize, nodes_circumferential: usize, arc_length: f64, thickness: f64, youngs_modulus: f64, poisson_ratio: f64) -> Result<Self, String> {
-        for (n, v) in [("wall thickness", thickness), ("Young's modulus", youngs_modulus), ("arc length", arc_length)] {
+    /// The analytic default for a uniform skirt wall of thickness t on radius R. Each axial
+    /// station of the panel is a curved strip clamped at its two arc ends (the pin-boss struts)
+    /// and free of its neighbours. Its bending is that of a plate strip in cylindrical bending,
+    /// D = E t³/(12(1 − ν²)) per unit width, and its curvature enters as the hoop membrane
+    /// stiffness k = E t/R² of a thin cylindrical shell (a pressure p carried by the hoop stress
+    /// pR/t strains the wall radially by p R/(E t)·R), acting as an elastic foundation:
+    ///   D w'''' + k w = p(s),   w = w' = 0 at s = 0, W                          (C-1)
+    /// (the shell equation of Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells §114,
+    /// along the arc instead of the axis; Hetényi's beam on an elastic foundation). It is solved
+    /// through the Green's function of the clamped strip without foundation (Roark, fixed–fixed
+    /// beam, point load P at a, s ≤ a; symmetric in (s, a)):
+    ///   G(s; a) = (W − a)² s² [3aW − s(3a + W − a)] / (6 D W³),   G(s; a) = G(W − s; W − a) for s > a,
+    /// as the integral equation w = ∫ G (p − k w) da, discretised on the nodes with the node
+    /// forces p_j ds (Nyström, trapezoidal rule): (I + k G ds) w = G ds p, so
+    /// C = (I + k G ds)⁻¹ G ds for every axial station, coupling only the nodes of a station.
+    pub fn uniform_wall(nodes_axial: usize, nodes_circumferential: usize, arc_length: f64, radius: f64, thickness: f64, youngs_modulus: f64, poisson_ratio: f64) -> Result<Self, String> {
+        for (n, v) in [("wall thickness", thickness), ("Young's modulus", youngs_modulus), ("arc length", arc_length), ("radius", radius)] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("uniform skirt wall: {n} must be finite and > 0, got {v}"));
             }
@@ -376,15 +382,22 @@ impl ComplianceMatrix {
         if !(poisson_ratio.is_finite() && (0.0..0.5).contains(&poisson_ratio)) {
             return Err(format!("uniform skirt wall: Poisson ratio must be in [0, 0.5), got {poisson_ratio}"));
         }
+        if nodes_circumferential < 3 {
+            return Err(format!("uniform skirt wall: needs >= 3 nodes along the arc, got {nodes_circumferential}"));
+        }
         let d = youngs_modulus * thickness.powi(3) / (12.0 * (1.0 - poisson_ratio * poisson_ratio));
+        let k = youngs_modulus * thickness / (radius * radius);
         let nc = nodes_circumferential;
+        let m = nc - 2;
         let ds = arc_length / (nc - 1) as f64;
-        let mut entries = Vec::with_capacity(nodes_axial * nc * nc);
+        let g = nalgebra::DMatrix::from_fn(m, m, |i, j| clamped_strip_deflection((i + 1) as f64 * ds, (j + 1) as f64 * ds, arc_length) / d * ds);
+        let a = nalgebra::DMatrix::identity(m, m) + &g * k;
+        let c = a.lu().solve(&g).ok_or("uniform skirt wall: singular wall equations")?;
+        let mut entries = Vec::with_capacity(nodes_axial * m * m);
         for ia in 0..nodes_axial {
-            for i in 1..nc - 1 {
-                for j in 1..nc - 1 {
-                    let w = clamped_strip_deflection(i as f64 * ds, j as f64 * ds, arc_length) / d * ds;
-                    entries.push((ia * nc + i, ia * nc + j, w));
+            for i in 0..m {
+                for j in 0..m {
+                    entries.push((ia * nc + i + 1, ia * nc + j + 1, c[(i, j)]));
                 }
             }
         }
@@ -413,7 +426,7 @@ impl ComplianceMatrix {
     }
 }
 
-/// w(s; a) D / P of a clamped–clamped strip of span W (see [`ComplianceMatrix::uniform_wall`]).
+/// G(s; a) D / P of a clamped–clamped strip of span W (see [`ComplianceMatrix::uniform_wall`]).
 fn clamped_strip_deflection(s: f64, a: f64, span: f64) -> f64 {
     let (s, a) = if s <= a { (s, a) } else { (span - s, span - a) };
     let b = span - a;
@@ -458,10 +471,10 @@ pub struct SkirtParameters {
     pub nodes_axial: usize,
     pub nodes_circumferential: usize,
     pub compliance: SkirtCompliance,
-    /// Under-relaxation of the deflection in the fixed-point iteration (0, 1].
+    /// Mixing (damping) parameter β of the Anderson-accelerated fixed-point iteration (0, 1].
     pub relaxation: f64,
     /// Convergence of the fixed-point iteration: change of the deflection below tolerance × σ and
-    /// of the peak pressure below tolerance relative.
+    /// of the pressure below tolerance × the peak pressure, at every node.
     pub tolerance: f64,
     pub max_iterations: usize,
     /// Floor of the film gap passed to the Reynolds equation (m): where the asperities carry the
@@ -527,8 +540,10 @@ impl SkirtParameters {
             nodes_axial: 27,
             nodes_circumferential: 47,
             compliance: SkirtCompliance::Rigid,
-            relaxation: 0.7,
-            tolerance: 1e-6,
+            // The damping of the Anderson mixing: 0.25 converges the soft-wall cases of the tests
+            // (0.5 and above stall on a 2 mm wall pressed to a 4 µm film).
+            relaxation: 0.25,
+            tolerance: 1e-4,
             max_iterations: 200,
             min_film_gap: 0.05e-6,
         }
@@ -676,6 +691,11 @@ struct Panel {
     base: Vec<f64>,
     /// Deflection per node (m).
     deflection: Vec<f64>,
+    /// The pressure the density is evaluated at (the fixed-point state), Pa.
+    p_rheology: Vec<f64>,
+    /// Film pressure (Pa) and dp/dq per node of the last solution.
+    p: Vec<f64>,
+    dp_dq: Vec<f64>,
     // Last solution, per node.
     gap: Vec<f64>,
     asperity: Vec<f64>,
@@ -700,6 +720,7 @@ struct Layout {
 #[derive(Clone, Debug)]
 pub struct SkirtFilm {
     params: SkirtParameters,
+    pressure_map: PressureMap,
     layout: Layout,
     compliance: Option<Arc<ComplianceMatrix>>,
     panels: [Panel; 2],
@@ -766,7 +787,7 @@ impl SkirtFilm {
         }
         let compliance = match &params.compliance {
             SkirtCompliance::Rigid => None,
-            SkirtCompliance::UniformWall { thickness, youngs_modulus, poisson_ratio } => Some(Arc::new(ComplianceMatrix::uniform_wall(ni, nj, w, *thickness, *youngs_modulus, *poisson_ratio)?)),
+            SkirtCompliance::UniformWall { thickness, youngs_modulus, poisson_ratio } => Some(Arc::new(ComplianceMatrix::uniform_wall(ni, nj, w, r, *thickness, *youngs_modulus, *poisson_ratio)?)),
             SkirtCompliance::Matrix(m) => Some(m.clone()),
         };
         let panel = |side| Panel {
@@ -774,6 +795,9 @@ impl SkirtFilm {
             k: k.clone(),
             base: base.clone(),
             deflection: vec![0.0; n],
+            p_rheology: vec![0.0; n],
+            p: vec![0.0; n],
+            dp_dq: vec![1.0; n],
             gap: vec![0.0; n],
             asperity: vec![0.0; n],
             mu: vec![mu0; n],
@@ -782,7 +806,8 @@ impl SkirtFilm {
         };
         let z = || vec![0.0; n];
         let scratch = Scratch { h: z(), dhdt: z(), mu_star: z(), phi: z(), shear: z(), squeeze_factor: z(), rho: z(), load: z(), new_deflection: z(), dp: z(), d_dhdt: z() };
-        Ok(SkirtFilm { params, layout: Layout { ni, nj, frac, height, cos }, compliance, panels: [panel(1.0), panel(-1.0)], last_iterations: 0, scratch })
+        let pressure_map = PressureMap::new(&params.lubricant, CELSIUS_ZERO_K + 100.0, params.compressible)?;
+        Ok(SkirtFilm { pressure_map, params, layout: Layout { ni, nj, frac, height, cos }, compliance, panels: [panel(1.0), panel(-1.0)], last_iterations: 0, scratch })
     }
 
     pub fn parameters(&self) -> &SkirtParameters {
@@ -794,7 +819,7 @@ impl SkirtFilm {
     /// i_axial · n_circumferential + j.
     pub fn panel_fields(&self, thrust: bool) -> (&[f64], &[f64], &[f64], &[f64]) {
         let p = &self.panels[if thrust { 0 } else { 1 }];
-        (p.k.pressure(), &p.gap, &p.asperity, &p.fluid)
+        (&p.p, &p.gap, &p.asperity, &p.fluid)
     }
 
 }
@@ -818,6 +843,7 @@ impl SkirtFilm {
         let par = &self.params;
         let lay = &self.layout;
         let sc = &mut self.scratch;
+        let map = &self.pressure_map;
         let panel = &mut self.panels[which];
         let (ni, nj) = (lay.ni, lay.nj);
         let sigma = par.roughness;
@@ -825,14 +851,45 @@ impl SkirtFilm {
         let t_liner = op.liner_temperature;
         let shear_share = 2.0 * par.piston_roughness_share - 1.0;
         panel.k.set_speed(-v_slide)?;
-        let nonlinear = self.compliance.is_some() || par.compressible || par.lubricant.pressure_law != PressureViscosity::None;
+        let with_c = self.compliance.is_some();
+        // The pressure–viscosity law is exact through the reduced pressure; only the density
+        // (Couette and squeeze terms) needs the iteration.
+        let with_r = par.compressible;
+        let nonlinear = with_c || with_r;
+        let n = ni * nj;
         if !panel.converged_once {
             panel.deflection.fill(0.0);
+            panel.p_rheology.fill(0.0);
         }
+        // Fixed-point state x = [δ/σ (compliant skirt); p_rheology/p_s (pressure-dependent
+        // oil)], the map x → G(x) = [C(p + p_a)/σ; p/p_s] of one film solve, accelerated by
+        // Anderson mixing (Walker & Ni 2011). Starts from the previous call's state.
+        const P_SCALE: f64 = 1e6;
+        let mut x = Vec::with_capacity(2 * n);
+        if with_c {
+            x.extend(panel.deflection.iter().map(|d| d / sigma));
+        }
+        if with_r {
+            x.extend(panel.p_rheology.iter().map(|p| p / P_SCALE));
+        }
+        let mut mixer = Anderson::new(6, par.relaxation);
         let mut iterations = 0;
-        let mut last_peak = f64::NAN;
         loop {
             iterations += 1;
+            {
+                let mut o = 0;
+                if with_c {
+                    for q in 0..n {
+                        panel.deflection[q] = x[q] * sigma;
+                    }
+                    o = n;
+                }
+                if with_r {
+                    for q in 0..n {
+                        panel.p_rheology[q] = x[o + q].max(0.0) * P_SCALE;
+                    }
+                }
+            }
             // Geometry (G-1) and squeeze.
             for i in 0..ni {
                 let (f, col) = (lay.frac[i], i * nj);
@@ -850,18 +907,15 @@ impl SkirtFilm {
             if let Some(q) = sc.h.iter().position(|h| !h.is_finite()) {
                 return Err(format!("skirt film: film gap is not finite at node {q} (position {pos:?})"));
             }
-            // Rheology at the current pressure, flow factors at the current gap.
-            // (The pressure of the previous iteration, or of the previous call: a warm start.)
-            let p = panel.k.pressure();
+            // Rheology at the state's pressure, flow factors at the current gap.
             for q in 0..sc.h.len() {
-                let pq = p[q];
+                let pq = panel.p_rheology[q];
                 let h = sc.h[q];
                 let rate = v_slide.abs() / h;
-                let mu = par.lubricant.try_viscosity(t_liner, pq, rate)?;
-                let rho = if par.compressible { par.lubricant.density(t_liner, pq) / par.lubricant.density(t_liner, 0.0) } else { 1.0 };
-                panel.mu[q] = mu;
+                let rho = if par.compressible { map.density_ratio(&par.lubricant, t_liner, pq) } else { 1.0 };
                 sc.rho[q] = rho;
-                sc.mu_star[q] = mu / rho;
+                // µ_T S(γ̇): the reduced-pressure equation's viscosity (see PressureMap).
+                sc.mu_star[q] = map.mu_t * par.lubricant.shear_thinning_factor(t_liner, rate);
                 if par.flow_factors {
                     let big_h = h / sigma;
                     sc.phi[q] = contact::pressure_flow_factor(big_h);
@@ -908,36 +962,53 @@ impl SkirtFilm {
                 Cavitation::SwiftStieber => panel.k.solve_reynolds()?,
                 Cavitation::MassConserving => panel.k.solve_mass_conserving()?,
             };
-            // Asperity pressure on the true gap.
-            for q in 0..sc.h.len() {
+            // Film pressure from the reduced pressure, asperity pressure on the true gap.
+            let reduced = panel.k.pressure();
+            for q in 0..n {
+                panel.p[q] = map.pressure(reduced[q]);
                 panel.asperity[q] = par.asperity.pressure(panel.gap[q]);
             }
-            let p = panel.k.pressure();
-            let peak = p.iter().fold(0.0_f64, |a, &b| a.max(b));
             if !nonlinear {
                 break;
             }
-            let mut change = 0.0_f64;
+            let p = &panel.p;
+            let mut g = Vec::with_capacity(x.len());
+            let (mut change_c, mut change_r, mut peak) = (0.0_f64, 0.0_f64, 0.0_f64);
             if let Some(c) = &self.compliance {
-                for q in 0..sc.h.len() {
+                for q in 0..n {
                     sc.load[q] = p[q] + panel.asperity[q];
                 }
                 c.apply(&sc.load, &mut sc.new_deflection);
-                let w = par.relaxation;
-                for q in 0..sc.h.len() {
-                    let d = w * (sc.new_deflection[q] - panel.deflection[q]);
-                    change = change.max(d.abs() / sigma);
-                    panel.deflection[q] += d;
+                for q in 0..n {
+                    g.push(sc.new_deflection[q] / sigma);
+                    change_c = change_c.max((g[q] - x[q]).abs());
                 }
             }
-            let dpeak = if last_peak.is_nan() { f64::INFINITY } else { (peak - last_peak).abs() / peak.max(1.0) };
-            last_peak = peak;
-            if change < par.tolerance && dpeak < par.tolerance {
+            if with_r {
+                let o = g.len();
+                for q in 0..n {
+                    g.push(p[q] / P_SCALE);
+                    change_r = change_r.max((g[o + q] - x[o + q]).abs());
+                    peak = peak.max(g[o + q]);
+                }
+                change_r /= peak.max(1e-6);
+            }
+            if change_c < par.tolerance && change_r < par.tolerance {
                 break;
             }
             if iterations >= par.max_iterations {
-                return Err(format!("skirt film: the film did not converge in {} fixed-point iterations (deflection change {change:.2e} σ, peak-pressure change {dpeak:.2e}) at {pos:?}", par.max_iterations));
+                return Err(format!("skirt film: the film did not converge in {} fixed-point iterations (deflection change {change_c:.2e} σ, relative pressure change {change_r:.2e}) at {pos:?}", par.max_iterations));
             }
+            if std::env::var("SKIRT_DEBUG").is_ok() {
+                eprintln!("it {iterations}: change_c {change_c:.3e} change_r {change_r:.3e}");
+            }
+            mixer.step(&mut x, &g);
+        }
+        // True viscosity (friction) and dp/dq (damping) at the solution.
+        for q in 0..n {
+            let rate = v_slide.abs() / sc.h[q];
+            panel.mu[q] = par.lubricant.try_viscosity(t_liner, panel.p[q], rate)?;
+            panel.dp_dq[q] = map.slope(&par.lubricant, t_liner, panel.p[q]);
         }
         let theta = panel.k.fluid_fraction();
         panel.fluid.copy_from_slice(theta);
@@ -1032,11 +1103,160 @@ impl SkirtFilm {
         }
         let mut dp = std::mem::take(&mut self.scratch.dp);
         self.panels[which].k.squeeze_sensitivity(&self.scratch.d_dhdt, &mut dp)?;
+        for (d, s) in dp.iter_mut().zip(&self.panels[which].dp_dq) {
+            *d *= s;
+        }
         let l = self.panel_loads(which, &dp, op, true);
         self.scratch.dp = dp;
         // The friction moment's sensitivity: the Poiseuille shear of dp.
         Ok((l.hydrodynamic_force, l.hydrodynamic_moment + l.friction_moment))
     }
+}
+
+/// The reduced pressure of a piezoviscous, compressible film at one temperature. With
+/// µ = µ_T(T) P(T, p) S(T, γ̇) (`lubricant.rs`: the pressure factor P and the Cross factor S
+/// multiply), the pressure flux of (PC-1) is
+///   ρ̂ φ h³/(12 µ_T S P(p)) ∇p = φ h³/(12 µ_T S) ∇q,   q(p) = ∫₀^p ρ̂(p')/P(p') dp',
+/// so the equation is linear in q with the pressure-independent viscosity µ_T S (the Barus-type
+/// reduced pressure of Grubin's EHL analysis, here with Roelands and the density in it). q ≥ 0
+/// exactly where p ≥ 0, so both cavitation conditions carry over. The Couette and squeeze
+/// terms keep ρ̂(p), iterated. q(p) is tabulated on 0 ≤ p ≤ 5 GPa (geometric spacing, Simpson's
+/// rule per interval) and inverted by cubic Hermite interpolation with the exact slopes
+/// dp/dq = P/ρ̂; a reduced pressure past the table's end (a rigid film asked to carry more than
+/// any finite pressure can) is held at 5 GPa. Without a pressure law or density q = p exactly.
+#[derive(Clone, Debug)]
+struct PressureMap {
+    temperature: f64,
+    mu_t: f64,
+    identity: bool,
+    compressible: bool,
+    p: Vec<f64>,
+    q: Vec<f64>,
+    slope: Vec<f64>,
+}
+
+const PRESSURE_MAP_MAX: f64 = 5e9;
+
+impl PressureMap {
+    fn new(oil: &Lubricant, t: f64, compressible: bool) -> Result<Self, String> {
+        oil.check_temperature(t)?;
+        let mu_t = oil.viscosity_at_temperature(t);
+        let identity = oil.pressure_law == PressureViscosity::None && !compressible;
+        let mut m = PressureMap { temperature: t, mu_t, identity, compressible, p: vec![], q: vec![], slope: vec![] };
+        if identity {
+            return Ok(m);
+        }
+        let f = |p: f64| {
+            let rho = if compressible { oil.density(t, p) / oil.density(t, 0.0) } else { 1.0 };
+            rho / oil.pressure_viscosity_factor(t, p)
+        };
+        let (n, pc) = (1500, 1e4);
+        let step = (PRESSURE_MAP_MAX / pc + 1.0).ln() / n as f64;
+        let mut q = 0.0;
+        for i in 0..=n {
+            let p = pc * ((i as f64 * step).exp() - 1.0);
+            if i > 0 {
+                let a = *m.p.last().expect("previous node");
+                q += (p - a) / 6.0 * (f(a) + 4.0 * f(0.5 * (a + p)) + f(p));
+            }
+            m.p.push(p);
+            m.q.push(q);
+            m.slope.push(1.0 / f(p));
+        }
+        Ok(m)
+    }
+
+    /// dp/dq = P(p)/ρ̂(p) at the pressure p.
+    fn slope(&self, oil: &Lubricant, t: f64, p: f64) -> f64 {
+        if self.identity {
+            1.0
+        } else {
+            1.0 / (self.density_ratio(oil, t, p) / oil.pressure_viscosity_factor(t, p))
+        }
+    }
+
+    fn density_ratio(&self, oil: &Lubricant, t: f64, p: f64) -> f64 {
+        if !self.compressible {
+            1.0
+        } else {
+            oil.density(t, p) / oil.density(t, 0.0)
+        }
+    }
+
+    /// p(q).
+    fn pressure(&self, q: f64) -> f64 {
+        if self.identity || q <= 0.0 {
+            return q.max(0.0);
+        }
+        let n = self.q.len();
+        if q >= self.q[n - 1] {
+            return PRESSURE_MAP_MAX;
+        }
+        let i = self.q.partition_point(|&v| v <= q) - 1;
+        let (q0, q1) = (self.q[i], self.q[i + 1]);
+        let h = q1 - q0;
+        let t = (q - q0) / h;
+        let (t2, t3) = (t * t, t * t * t);
+        (2.0 * t3 - 3.0 * t2 + 1.0) * self.p[i] + (t3 - 2.0 * t2 + t) * h * self.slope[i] + (-2.0 * t3 + 3.0 * t2) * self.p[i + 1] + (t3 - t2) * h * self.slope[i + 1]
+    }
+}
+
+/// Anderson mixing for a fixed point x = G(x) (Anderson 1965; Walker & Ni 2011, type II with
+/// depth m and damping β): with the residuals f = G(x) − x and the last m differences ΔX, ΔF,
+///   γ = argmin ‖f_k − ΔF γ‖,   x_{k+1} = x_k + β f_k − (ΔX + β ΔF) γ.
+struct Anderson {
+    depth: usize,
+    beta: f64,
+    dx: std::collections::VecDeque<Vec<f64>>,
+    df: std::collections::VecDeque<Vec<f64>>,
+    last: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl Anderson {
+    fn new(depth: usize, beta: f64) -> Self {
+        Anderson { depth, beta, dx: Default::default(), df: Default::default(), last: None }
+    }
+
+    /// Replaces x by the next iterate given g = G(x).
+    fn step(&mut self, x: &mut [f64], g: &[f64]) {
+        let f: Vec<f64> = g.iter().zip(x.iter()).map(|(g, x)| g - x).collect();
+        if let Some((xl, fl)) = self.last.take() {
+            if self.dx.len() == self.depth {
+                self.dx.pop_front();
+                self.df.pop_front();
+            }
+            self.dx.push_back(x.iter().zip(&xl).map(|(a, b)| a - b).collect());
+            self.df.push_back(f.iter().zip(&fl).map(|(a, b)| a - b).collect());
+        }
+        let m = self.df.len();
+        let mut gamma = vec![0.0; m];
+        if m > 0 {
+            // Normal equations with a relative Tikhonov term (the columns can be nearly dependent).
+            let a = nalgebra::DMatrix::from_fn(m, m, |i, j| dot(&self.df[i], &self.df[j]));
+            let b = nalgebra::DVector::from_fn(m, |i, _| dot(&self.df[i], &f));
+            let reg = 1e-12 * (0..m).map(|i| a[(i, i)]).fold(0.0, f64::max);
+            let a = a + nalgebra::DMatrix::identity(m, m) * reg;
+            match a.cholesky() {
+                Some(ch) => gamma.copy_from_slice(ch.solve(&b).as_slice()),
+                None => {
+                    self.dx.clear();
+                    self.df.clear();
+                }
+            }
+        }
+        self.last = Some((x.to_vec(), f.clone()));
+        for q in 0..x.len() {
+            let mut v = x[q] + self.beta * f[q];
+            for (c, gm) in gamma.iter().enumerate().take(self.df.len()) {
+                v -= gm * (self.dx[c][q] + self.beta * self.df[c][q]);
+            }
+            x[q] = v;
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 impl SkirtFilmModel for SkirtFilm {
@@ -1045,12 +1265,15 @@ impl SkirtFilmModel for SkirtFilm {
             check_finite(n, v)?;
         }
         self.params.lubricant.check_temperature(operating.liner_temperature).map_err(|e| format!("skirt film: liner temperature: {e}"))?;
+        if self.pressure_map.temperature != operating.liner_temperature {
+            self.pressure_map = PressureMap::new(&self.params.lubricant, operating.liner_temperature, self.params.compressible)?;
+        }
         let mut iterations = 0;
         let mut out = SkirtLoads::default();
         let mut sides = [PanelLoads::default(); 2];
         for which in 0..2 {
             iterations += self.solve_panel(which, position, operating)?;
-            let p = self.panels[which].k.pressure().to_vec();
+            let p = self.panels[which].p.clone();
             sides[which] = self.panel_loads(which, &p, operating, false);
             let mut d = [[0.0; 2]; 2];
             for (col, top) in [(0, true), (1, false)] {
@@ -1103,11 +1326,375 @@ impl SkirtFilm {
                 p.v_bottom += sgn * dv;
             }
             self.solve_panel(which, &p, op)?;
-            let pr = self.panels[which].k.pressure().to_vec();
+            let pr = self.panels[which].p.clone();
             let l = self.panel_loads(which, &pr, op, false);
             fm[s] = (l.hydrodynamic_force + l.asperity_force, l.hydrodynamic_moment + l.asperity_moment + l.friction_moment);
         }
         self.panels[which] = saved;
         Ok(((fm[0].0 - fm[1].0) / (2.0 * dv), (fm[0].1 - fm[1].1) / (2.0 * dv)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const T_LINER: f64 = CELSIUS_ZERO_K + 110.0;
+
+    fn op(v: f64) -> SkirtOperating {
+        SkirtOperating { sliding_speed: v, liner_temperature: T_LINER, cylinder_pressure: 0.0 }
+    }
+
+    fn pos(e_top: f64, e_bottom: f64, v_top: f64, v_bottom: f64) -> SkirtPosition {
+        SkirtPosition { e_top, e_bottom, v_top, v_bottom }
+    }
+
+    /// The film with a pressure-independent, incompressible oil: linear in the squeeze.
+    fn linear_params() -> SkirtParameters {
+        SkirtParameters { lubricant: Lubricant::sae_20w50().with_pressure_law(PressureViscosity::None), compressible: false, ..SkirtParameters::default() }
+    }
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    // 1. Centred, untilted, no lateral motion: thrust and anti-thrust panels see the same film,
+    //    so the lateral force and the moment vanish (to 1e-12 of the normal force, resp. of
+    //    normal force × skirt length); the friction moment too without a pin offset, and with
+    //    one it is exactly −F_z·(−y_pin). Default (CRF450R) film with Roelands, density, flow
+    //    factors; V = ±6 m/s and two liner temperatures.
+    #[test]
+    fn centred_skirt_carries_no_net_lateral_load() {
+        for (v, t) in [(6.0, T_LINER), (-6.0, CELSIUS_ZERO_K + 80.0)] {
+            let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
+            let o = SkirtOperating { liner_temperature: t, ..op(v) };
+            let l = f.loads(&pos(0.0, 0.0, 0.0, 0.0), &o).unwrap();
+            assert!(l.normal_force_thrust > 1.0, "{l:?}");
+            assert!(rel(l.normal_force_thrust, l.normal_force_antithrust) < 1e-12);
+            let scale = l.normal_force_thrust;
+            assert!(l.force.abs() < 1e-12 * scale, "{l:?}");
+            assert!(l.moment.abs() < 1e-12 * scale * 0.027, "{l:?}");
+            assert!(l.friction_force * v < 0.0, "friction opposes sliding: {l:?}");
+            assert!(l.power_loss > 0.0);
+            assert_eq!(l.min_film_thrust, l.min_film_antithrust);
+        }
+        let mut f = SkirtFilm::new(SkirtParameters::liner_vibration_gasoline()).unwrap();
+        let l = f.loads(&pos(0.0, 0.0, 0.0, 0.0), &op(5.0)).unwrap();
+        let scale = l.normal_force_thrust;
+        assert!(l.force.abs() < 1e-12 * scale && l.hydrodynamic_moment.abs() < 1e-12 * scale * 0.028);
+        assert!(rel(l.friction_moment, l.friction_force * 0.7e-3) < 1e-10, "{l:?}");
+    }
+
+    // 2. Signs against the interface convention, at V = ±6 m/s. Displaced towards thrust: the
+    //    film pushes back (F < 0), the thrust side carries more and has the smaller film. Mirror
+    //    symmetry (no pin offset): the position (−e_t, −e_b) gives −F and −M (1e-12), for a
+    //    tilted skirt. Pure tilting squeeze without sliding (v_t = −v_b > 0, β growing): the film
+    //    resists the tilt (M < 0); the top edge alone moving to thrust: ∂F/∂v_t < 0, and
+    //    ∂M/∂v_t < 0 when sliding up (the film is pressurised above the pin), > 0 sliding down
+    //    (below it); the bottom edge alone: ∂F/∂v_b < 0.
+    #[test]
+    fn force_and_moment_signs_follow_the_convention() {
+        for v in [6.0, -6.0] {
+            let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
+            let l = f.loads(&pos(6e-6, 6e-6, 0.0, 0.0), &op(v)).unwrap();
+            assert!(l.force < 0.0 && l.normal_force_thrust > l.normal_force_antithrust, "{l:?}");
+            assert!(l.min_film_thrust < l.min_film_antithrust);
+            // Fresh films, so that both start the fixed-point iteration alike.
+            let a = SkirtFilm::new(SkirtParameters::default()).unwrap().loads(&pos(6e-6, -4e-6, 0.0, 0.0), &op(v)).unwrap();
+            let b = SkirtFilm::new(SkirtParameters::default()).unwrap().loads(&pos(-6e-6, 4e-6, 0.0, 0.0), &op(v)).unwrap();
+            assert!(a.moment.abs() > 1e-3 && rel(a.force, -b.force) < 1e-12 && rel(a.moment, -b.moment) < 1e-12, "{a:?} {b:?}");
+            let l = f.loads(&pos(0.0, 0.0, 1e-3, 0.0), &op(v)).unwrap();
+            // The squeeze acts where the film is pressurised: the upper half when the piston
+            // moves up (oil enters at the top edge), the lower half when it moves down.
+            assert!(l.damping[0][0] < 0.0 && l.damping[1][0] * v < 0.0, "{l:?}");
+            assert!(l.damping[0][1] < 0.0, "{l:?}");
+        }
+        let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
+        for w in [1e-3, -1e-3] {
+            let l = f.loads(&pos(2e-6, -2e-6, w, -w), &op(0.0)).unwrap();
+            assert!(l.moment * w < 0.0 && l.power_loss == 0.0, "{l:?}");
+        }
+    }
+
+    // 3. Damping = central differences of (force, moment) over (v_top, v_bottom), 1e-6 relative
+    //    to the largest entry, for the linear film (rigid, pressure-independent viscosity,
+    //    incompressible, Swift–Stieber) at two positions and sliding speeds, with flow factors
+    //    and mixed contact.
+    #[test]
+    fn damping_equals_finite_differences() {
+        let cases = [(pos(4e-6, -3e-6, 1e-3, -5e-4), 5.0), (pos(12e-6, 9e-6, -2e-3, 1e-3), -8.0)];
+        for (x, v) in cases {
+            let mut f = SkirtFilm::new(linear_params()).unwrap();
+            let l = f.loads(&x, &op(v)).unwrap();
+            let d = l.damping;
+            let big = d.iter().flatten().fold(0.0_f64, |a, b| a.max(b.abs()));
+            assert!(big > 0.0);
+            for col in 0..2 {
+                let dv = 1e-6 * x.v_top.abs().max(x.v_bottom.abs());
+                let mut fm = [[0.0; 2]; 2];
+                for (s, sgn) in [1.0, -1.0].into_iter().enumerate() {
+                    let mut p = x;
+                    if col == 0 { p.v_top += sgn * dv } else { p.v_bottom += sgn * dv }
+                    let q = f.loads(&p, &op(v)).unwrap();
+                    fm[s] = [q.force, q.moment];
+                }
+                for row in 0..2 {
+                    let fd = (fm[0][row] - fm[1][row]) / (2.0 * dv);
+                    assert!((fd - d[row][col]).abs() < 1e-6 * big, "({row}, {col}): fd {fd} vs {}", d[row][col]);
+                }
+            }
+        }
+    }
+
+    // 4. Flow factors reduce to the smooth film as h/σ → ∞: with σ = 1 nm (h/σ > 1e4) the loads
+    //    with flow factors equal those without (lateral force and hydrodynamic moment 1e-10;
+    //    friction and the total moment, which holds the friction moment, 1e-7: φ_f − 1 ≈
+    //    1/(9(H/3)²) ≈ 3e-9 there), at two positions.
+    #[test]
+    fn flow_factors_vanish_for_smooth_surfaces() {
+        let sigma = 1e-9;
+        let smooth = |ff| SkirtParameters {
+            roughness: sigma,
+            asperity: GreenwoodTripp::new(sigma, 0.04, 1e-3, 78e9).unwrap(),
+            flow_factors: ff,
+            ..linear_params()
+        };
+        for (x, v) in [(pos(5e-6, -2e-6, 1e-3, 0.0), 5.0), (pos(-10e-6, -4e-6, 0.0, -1e-3), -3.0)] {
+            let a = SkirtFilm::new(smooth(true)).unwrap().loads(&x, &op(v)).unwrap();
+            let b = SkirtFilm::new(smooth(false)).unwrap().loads(&x, &op(v)).unwrap();
+            assert!(rel(a.force, b.force) < 1e-10 && rel(a.hydrodynamic_moment, b.hydrodynamic_moment) < 1e-10, "{a:?} {b:?}");
+            assert!(rel(a.friction_force, b.friction_force) < 1e-7 && rel(a.moment, b.moment) < 1e-7, "{a:?} {b:?}");
+            assert_eq!(a.asperity_force, 0.0);
+        }
+    }
+
+    // 5. Asperity load on a plain cylindrical skirt (no profile, ovality or thermal term) moved
+    //    towards thrust by e: F_a = −∫∫ K E' F_{5/2}((c − e cosψ)/σ) cosψ dA (+ the anti-thrust
+    //    panel, with c + e cosψ), evaluated independently by Simpson's rule in ψ with the exact
+    //    quadrature F_{5/2} of contact.rs: within 1e-6 at min film λ = 4, 3, 2. The asperity load
+    //    appears as λ → 3: on the barrel skirt (default) sliding at 4 m/s, the asperity share of
+    //    the lateral force at min film λ = 6, 4, 3, 2 grows by more than ten each step, from
+    //    below 1e-9 to above 1e-5 (measured 1.1e-12 at λ = 6 and 1.4e-4 at λ = 2: the asperities
+    //    touch only in the crown's small area).
+    #[test]
+    fn asperity_load_matches_greenwood_tripp_integral() {
+        let mut par = linear_params();
+        par.profile = SkirtProfile::Parabolic { crown_below_top: 0.013, drop_top: 0.0, drop_bottom: 0.0 };
+        par.ovality = 0.0;
+        par.thermal = None;
+        let (c, sigma, r, w, l) = (par.radial_clearance, par.roughness, par.bore_radius, par.skirt_arc_length, par.skirt_length);
+        let ke = par.asperity.k() * par.asperity.composite_modulus;
+        let mut share = vec![];
+        for lambda in [6.0, 4.0, 3.0, 2.0] {
+            let e = c - lambda * sigma;
+            let mut f = SkirtFilm::new(par.clone()).unwrap();
+            let got = f.loads(&pos(e, e, 0.0, 0.0), &op(4.0)).unwrap();
+            let half = 0.5 * w / r;
+            let n = 2000;
+            let dpsi = 2.0 * half / n as f64;
+            let mut s = 0.0;
+            for q in 0..=n {
+                let psi = -half + q as f64 * dpsi;
+                let wq = if q == 0 || q == n { 1.0 } else if q % 2 == 1 { 4.0 } else { 2.0 };
+                let g = |h: f64| contact::greenwood_tripp_integral(2.5, h / sigma);
+                s += wq * (g(c - e * psi.cos()) - g(c + e * psi.cos())) * psi.cos();
+            }
+            let exact = -ke * s * dpsi / 3.0 * r * l;
+            if lambda <= 4.0 {
+                assert!(rel(got.asperity_force, exact) < 1e-6, "λ {lambda}: {} vs {exact}", got.asperity_force);
+            }
+        }
+        let mut f = SkirtFilm::new(linear_params()).unwrap();
+        for lambda in [6.0, 4.0, 3.0, 2.0] {
+            // Thrust min film at λσ: the smallest centred gap on the panel axis (ψ = 0), less e.
+            let base = (0..=2700).map(|q| f.parameters().centred_gap(q as f64 * 1e-5, 0.0)).fold(f64::INFINITY, f64::min);
+            let e = base - lambda * sigma;
+            let got = f.loads(&pos(e, e, 0.0, 0.0), &op(4.0)).unwrap();
+            assert!((got.min_film_thrust / sigma - lambda).abs() < 0.05, "{}", got.min_film_thrust);
+            share.push(got.asperity_force.abs() / got.force.abs());
+        }
+        assert!(share[0] < 1e-9 && share[3] > 1e-5 && share.windows(2).all(|w| w[1] > 10.0 * w[0]), "{share:?}");
+    }
+
+    // 6. The uniform-wall compliance against closed forms. Without foundation (R → ∞): a unit
+    //    pressure on the centre node deflects it by ds W³/(192 D) (the clamped beam, 1e-9), and
+    //    the matrix is symmetric (Maxwell–Betti, 1e-12). With the hoop foundation k = Et/R², a
+    //    uniform pressure q against Hetényi's clamped beam on an elastic foundation,
+    //    w = q/k + A cosh βx cos βx + B sinh βx sin βx (x from mid-span, 4β⁴ = k/D, A and B from
+    //    w = w' = 0 at the ends): within 1e-5 of q/k at 47 nodes, for t = 3 mm and 1.5 mm
+    //    (βW/2 = 2.5 and 3.6: bending and hoop stiffness both matter).
+    #[test]
+    fn uniform_wall_compliance_matches_clamped_strip() {
+        let (na, nc, w, e, nu, r): (usize, usize, f64, f64, f64, f64) = (5, 47, 0.047, 70e9, 0.33, 0.048);
+        let ds = w / (nc - 1) as f64;
+        let n = na * nc;
+        let t: f64 = 3e-3;
+        let d = e * t.powi(3) / (12.0 * (1.0 - nu * nu));
+        let m = ComplianceMatrix::uniform_wall(na, nc, w, 1e9, t, e, nu).unwrap();
+        let big = m.get(2 * nc + 23, 2 * nc + 23);
+        assert!(rel(big, ds * w.powi(3) / (192.0 * d)) < 1e-9, "{big}");
+        for i in 0..n {
+            for j in 0..n {
+                assert!((m.get(i, j) - m.get(j, i)).abs() <= 1e-12 * big);
+                if i / nc != j / nc {
+                    assert_eq!(m.get(i, j), 0.0);
+                }
+            }
+        }
+        for t in [3e-3, 1.5e-3] {
+            let m = ComplianceMatrix::uniform_wall(na, nc, w, r, t, e, nu).unwrap();
+            let d = e * t.powi(3) / (12.0 * (1.0 - nu * nu));
+            let k = e * t / (r * r);
+            let beta = (k / (4.0 * d)).powf(0.25);
+            let u = 0.5 * beta * w;
+            let q = 1e6;
+            // [C1 S1; C1' S1'] (A, B) = (−q/k, 0).
+            let (c1, s1) = (u.cosh() * u.cos(), u.sinh() * u.sin());
+            let (c1d, s1d) = (u.sinh() * u.cos() - u.cosh() * u.sin(), u.cosh() * u.sin() + u.sinh() * u.cos());
+            let det = c1 * s1d - s1 * c1d;
+            let (a, b) = (-q / k * s1d / det, q / k * c1d / det);
+            let mut out = vec![0.0; n];
+            m.apply(&vec![q; n], &mut out);
+            for j in 0..nc {
+                let x = beta * (j as f64 * ds - 0.5 * w);
+                let exact = q / k + a * x.cosh() * x.cos() + b * x.sinh() * x.sin();
+                assert!((out[3 * nc + j] - exact).abs() < 1e-5 * q / k, "t {t} node {j}: {} vs {exact}", out[3 * nc + j]);
+            }
+            // Resource round trip.
+            let back = ComplianceMatrix::parse(&m.to_text()).unwrap();
+            assert_eq!(back, m);
+        }
+    }
+
+    // 7. A compliant skirt: the coupled film converges, the converged deflection is C (p + p_a)
+    //    (to the iteration tolerance, 1e-4 σ), it opens the loaded film (thrust min film larger than the rigid skirt's at the
+    //    same position) and carries less force; a compliance matrix read from its text form gives
+    //    the same loads (1e-12). Two wall thicknesses.
+    #[test]
+    fn compliant_skirt_converges_to_its_deflection() {
+        let x = pos(14e-6, 14e-6, 0.0, 0.0);
+        let rigid = SkirtFilm::new(SkirtParameters::default()).unwrap().loads(&x, &op(8.0)).unwrap();
+        for t in [2e-3, 3.5e-3] {
+            let par = SkirtParameters { compliance: SkirtCompliance::UniformWall { thickness: t, youngs_modulus: 70e9, poisson_ratio: 0.33 }, ..SkirtParameters::default() };
+            let mut f = SkirtFilm::new(par.clone()).unwrap();
+            let l = f.loads(&x, &op(8.0)).unwrap();
+            assert!(l.min_film_thrust > rigid.min_film_thrust && l.force.abs() < rigid.force.abs(), "{l:?} vs {rigid:?}");
+            let c = f.compliance.clone().unwrap();
+            let pan = &f.panels[0];
+            let load: Vec<f64> = pan.p.iter().zip(&pan.asperity).map(|(p, a)| p + a).collect();
+            let mut d = vec![0.0; load.len()];
+            c.apply(&load, &mut d);
+            for (a, b) in d.iter().zip(&pan.deflection) {
+                assert!((a - b).abs() < par.tolerance * par.roughness, "{a} vs {b}");
+            }
+            let m = ComplianceMatrix::parse(&c.to_text()).unwrap();
+            let mut g = SkirtFilm::new(SkirtParameters { compliance: SkirtCompliance::Matrix(Arc::new(m)), ..par }).unwrap();
+            let l2 = g.loads(&x, &op(8.0)).unwrap();
+            assert!(rel(l2.force, l.force) < 1e-12, "{} {}", l2.force, l.force);
+            eprintln!("compliant skirt t = {t}: {} iterations, thrust min film {:.3e} (rigid {:.3e}), force {:.1} (rigid {:.1})", f.last_iterations, l.min_film_thrust, rigid.min_film_thrust, l.force, rigid.force);
+        }
+    }
+
+    // 8. Limited supply: an oil film thick enough to fill the widest gap gives the flooded
+    //    loads (1e-12); a thin one starves the film (less force, less friction), for both
+    //    cavitation models. The mass-conserving panels balance their flows:
+    //    supply = Σ edge outflows + storage (1e-9 of the largest flow).
+    #[test]
+    fn limited_supply_starves_the_film() {
+        let x = pos(8e-6, 5e-6, 0.0, 0.0);
+        for cav in [Cavitation::SwiftStieber, Cavitation::MassConserving] {
+            let par = |supply| SkirtParameters { cavitation: cav, supply, ..linear_params() };
+            let flooded = SkirtFilm::new(par(OilSupply::Flooded)).unwrap().loads(&x, &op(6.0)).unwrap();
+            let thick = SkirtFilm::new(par(OilSupply::LinerFilm { thickness: 1e-3 })).unwrap().loads(&x, &op(6.0)).unwrap();
+            assert!(rel(thick.force, flooded.force) < 1e-12, "{cav:?}: {} vs {}", thick.force, flooded.force);
+            let mut f = SkirtFilm::new(par(OilSupply::LinerFilm { thickness: 6e-6 })).unwrap();
+            let thin = f.loads(&x, &op(6.0)).unwrap();
+            assert!(thin.force.abs() < flooded.force.abs() && thin.friction_force.abs() < flooded.friction_force.abs(), "{cav:?}: {thin:?} vs {flooded:?}");
+            if cav == Cavitation::MassConserving {
+                for pan in &f.panels {
+                    let fl = pan.k.flows();
+                    let out = fl.x_lower + fl.x_upper + fl.z_lower + fl.z_upper + fl.storage_rate;
+                    let scale = fl.x_lower.abs() + fl.x_upper.abs() + fl.supply.abs();
+                    assert!((fl.supply - out).abs() < 1e-9 * scale, "{fl:?}");
+                }
+            }
+        }
+    }
+
+    // 9. Profile from a table equal to the parabolic barrel at 0.1 mm spacing: the same loads
+    //    within 1e-3 (the interpolation error of the barrel, ~Δd²·δ''/8 ≈ 1e-3 µm); the parser
+    //    skips comments and a header and rejects unsorted rows.
+    #[test]
+    fn tabulated_profile_reproduces_the_barrel() {
+        let par = SkirtParameters::default();
+        let mut text = String::from("# CRF450R barrel\ndepth_m,drop_m\n");
+        for q in 0..=270 {
+            let d = q as f64 * 1e-4;
+            text.push_str(&format!("{d},{}\n", par.profile.drop_at(d, par.skirt_length)));
+        }
+        let table = ProfileTable::parse(&text).unwrap();
+        let x = pos(10e-6, 4e-6, 5e-4, 0.0);
+        let a = SkirtFilm::new(par.clone()).unwrap().loads(&x, &op(5.0)).unwrap();
+        let b = SkirtFilm::new(SkirtParameters { profile: SkirtProfile::Table(table), ..par }).unwrap().loads(&x, &op(5.0)).unwrap();
+        assert!(rel(a.force, b.force) < 1e-3 && rel(a.moment, b.moment) < 1e-3, "{a:?} {b:?}");
+        assert!(ProfileTable::parse("0,1e-6\n0,2e-6\n").unwrap_err().contains("increase"));
+        assert!(ProfileTable::parse("0;1\n").unwrap_err().contains("line 1"));
+    }
+
+    // 11. The reduced pressure of a Barus oil, incompressible: q = (1 − e^{−αp})/α, so
+    //     p(q) = −ln(1 − αq)/α; the table's inverse within 1e-9 relative from 1 kPa to 200 MPa,
+    //     at two α (at 1 GPa, α = 1e-8, it is 1e-7: dp/dq = e^{αp} amplifies the rounding of q). Roelands with density: p(q(p)) = p (1e-9) and q grows slower than p.
+    #[test]
+    fn reduced_pressure_inverts_the_pressure_law() {
+        for alpha in [1e-8, 2.2e-8] {
+            let oil = Lubricant { pressure_law: PressureViscosity::Barus, pressure_viscosity_coefficient: alpha, ..Lubricant::sae_20w50() };
+            let m = PressureMap::new(&oil, T_LINER, false).unwrap();
+            for p in [1e3, 1e5, 3e6, 5e7, 2e8] {
+                let q = (1.0 - (-alpha * p).exp()) / alpha;
+                assert!(rel(m.pressure(q), p) < 1e-9, "α {alpha} p {p}: {}", m.pressure(q));
+                assert!(rel(m.slope(&oil, T_LINER, p), (alpha * p).exp()) < 1e-12);
+            }
+        }
+        let oil = Lubricant::sae_20w50();
+        let m = PressureMap::new(&oil, T_LINER, true).unwrap();
+        for (i, &p) in m.p.iter().enumerate().step_by(97) {
+            assert!((m.pressure(m.q[i]) - p).abs() <= 1e-9 * p.max(1.0));
+            assert!(m.q[i] <= p);
+        }
+        let mid = 0.5 * (m.q[700] + m.q[701]);
+        let p = m.pressure(mid);
+        let mut q = m.q[700];
+        let f = |x: f64| oil.density(T_LINER, x) / oil.density(T_LINER, 0.0) / oil.pressure_viscosity_factor(T_LINER, x);
+        let n = 2000;
+        let h = (p - m.p[700]) / n as f64;
+        for k in 0..n {
+            let a = m.p[700] + k as f64 * h;
+            q += h / 6.0 * (f(a) + 4.0 * f(a + 0.5 * h) + f(a + h));
+        }
+        assert!(rel(q, mid) < 1e-9, "{q} vs {mid}");
+    }
+
+    // 10. Bad input gives readable errors.
+    #[test]
+    fn bad_input_is_an_error() {
+        let bad = |p: SkirtParameters| SkirtFilm::new(p).unwrap_err();
+        assert!(bad(SkirtParameters { radial_clearance: -1e-6, ..Default::default() }).contains("radial_clearance"));
+        assert!(bad(SkirtParameters { skirt_arc_length: 0.2, ..Default::default() }).contains("skirt_arc_length"));
+        assert!(bad(SkirtParameters { nodes_axial: 2, ..Default::default() }).contains("nodes_axial"));
+        assert!(bad(SkirtParameters { pin_below_top: 0.03, ..Default::default() }).contains("pin_below_top"));
+        let m = ComplianceMatrix::uniform_wall(5, 5, 0.04, 0.05, 3e-3, 70e9, 0.3).unwrap();
+        assert!(bad(SkirtParameters { compliance: SkirtCompliance::Matrix(Arc::new(m)), ..Default::default() }).contains("compliance"));
+        let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
+        assert!(f.loads(&pos(f64::NAN, 0.0, 0.0, 0.0), &op(1.0)).unwrap_err().contains("e_top"));
+        assert!(f.loads(&pos(0.0, 0.0, 0.0, 0.0), &SkirtOperating { liner_temperature: -5.0, ..op(1.0) }).is_err());
+        // Mixed lubrication at a min film of about σ: finite loads, asperities carrying a share.
+        let l = f.loads(&pos(17.5e-6, 17.5e-6, 0.0, 0.0), &op(1.0)).unwrap();
+        assert!(l.min_film_thrust < 1e-6 && l.asperity_force < 0.0 && l.force.is_finite(), "{l:?}");
+        // Pushed through the liner: finite loads or a clear error, never a NaN or a panic.
+        match f.loads(&pos(30e-6, 30e-6, 0.0, 0.0), &op(1.0)) {
+            Ok(l) => assert!(l.force.is_finite() && l.moment.is_finite()),
+            Err(e) => assert!(e.contains("did not converge"), "{e}"),
+        }
+        assert!(ComplianceMatrix::parse("3 3\n0 99 1e-12\n").unwrap_err().contains("outside"));
     }
 }
