@@ -674,6 +674,53 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         Ok(())
     })?;
     json_line("crank_train_step_us", crank_step, "us");
+
+    // Piston-skirt film (skirt_film.rs), Honda CRF450R skirt at its defaults (27 × 47 nodes per
+    // panel, liner 110 °C, SAE 20W50), the skirt drifting and tilting slowly towards thrust while
+    // sliding at 8 m/s. skirt_solve_us: one Swift–Stieber solve of the thrust panel's Reynolds
+    // equation on the 27 × 47 grid, as SkirtFilm solves it: the half panel from the arc edge to
+    // the symmetry line on its axis (27 × 24 nodes), the kernel warm-started as along a run;
+    // skirt_loads_us: one SkirtFilm::loads (both panels, reduced pressure, density iteration,
+    // asperities, friction, damping).
+    {
+        use std::f64::consts::PI;
+        use tribodyn::physics::reynolds::{Boundary, Grid, Reynolds, XBoundary};
+        use tribodyn::physics::skirt::{SkirtFilmModel, SkirtOperating, SkirtPosition};
+        use tribodyn::physics::skirt_film::{SkirtFilm, SkirtParameters};
+        let par = SkirtParameters::default();
+        let (ni, nj) = (par.nodes_axial, par.nodes_circumferential);
+        let grid = Grid {
+            nx: ni - 1, nz: (nj - 1) / 2, lx: par.skirt_length, lz: 0.5 * par.skirt_arc_length,
+            x_boundary: XBoundary::Open { lower: Boundary::AMBIENT, upper: Boundary::AMBIENT },
+            z_lower: Boundary::AMBIENT, z_upper: Boundary::Symmetry,
+        };
+        let mut k = Reynolds::new(grid, 0.01)?;
+        k.set_speed(-8.0)?;
+        let wobble = |i: usize| 6e-6 + 2e-6 * (i as f64 * 2.0 * PI / 500.0).sin();
+        let solve = time_us(9, 500, |i| {
+            let (e_t, e_b) = (wobble(i), 0.5 * wobble(i + 125));
+            k.set_film_fn(
+                |x, z| {
+                    let psi = (z - 0.5 * par.skirt_arc_length) / par.bore_radius;
+                    par.centred_gap(par.skirt_length - x, psi) - (e_b + (e_t - e_b) * x / par.skirt_length) * psi.cos()
+                },
+                |_, _| 0.0,
+            )?;
+            let info = k.solve_reynolds()?;
+            if std::env::var("SKIRT_DEBUG").is_ok() { eprintln!("{info:?}"); }
+            sink += k.max_pressure();
+            Ok(())
+        })?;
+        json_line("skirt_solve_us", solve, "us");
+        let mut film = SkirtFilm::new(par)?;
+        let op = SkirtOperating { sliding_speed: 8.0, liner_temperature: 383.15, cylinder_pressure: 0.0 };
+        let loads = time_us(9, 100, |i| {
+            let x = SkirtPosition { e_top: wobble(i), e_bottom: 0.5 * wobble(i + 125), v_top: 1e-3, v_bottom: -5e-4 };
+            sink += film.loads(&x, &op)?.force;
+            Ok(())
+        })?;
+        json_line("skirt_loads_us", loads, "us");
+    }
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }

@@ -419,6 +419,27 @@ impl ComplianceMatrix {
         }
     }
 
+    /// The matrix on the half panel from the arc edge (j = 0) to the axis (j = (n − 1)/2) for a
+    /// pressure field symmetric about the axis: C_half(i, j) = C(i, j) + C(i, mirror j) for j off
+    /// the axis. n_circumferential is odd.
+    fn fold_symmetric(&self) -> ComplianceMatrix {
+        let nc = self.nodes_circumferential;
+        let nh = nc.div_ceil(2);
+        let mut entries = vec![];
+        for ia in 0..self.nodes_axial {
+            for jr in 0..nh {
+                let row = ia * nc + jr;
+                for q in self.row_start[row]..self.row_start[row + 1] {
+                    let col = self.col[q] as usize;
+                    let (ca, cj) = (col / nc, col % nc);
+                    let cj = if cj >= nh { nc - 1 - cj } else { cj };
+                    entries.push((ia * nh + jr, ca * nh + cj, self.val[q]));
+                }
+            }
+        }
+        ComplianceMatrix::from_triplets(self.nodes_axial, nh.max(3), &entries).expect("folded entries are inside the half panel")
+    }
+
     /// Coefficient C_ij (0 where not stored).
     pub fn get(&self, i: usize, j: usize) -> f64 {
         let r = &self.col[self.row_start[i]..self.row_start[i + 1]];
@@ -651,6 +672,9 @@ impl SkirtParameters {
                 return Err(format!("skirt film: {n} must be in [3, 2001], got {v}"));
             }
         }
+        if self.nodes_circumferential % 2 == 0 || self.nodes_circumferential < 5 {
+            return Err(format!("skirt film: nodes_circumferential must be odd and >= 5 (a node on the panel's axis), got {}", self.nodes_circumferential));
+        }
         self.profile.validate(self.skirt_length)?;
         if let Some(t) = &self.thermal {
             for (n, v) in [("expansion_coefficient", t.expansion_coefficient), ("temperature_top", t.temperature_top), ("temperature_bottom", t.temperature_bottom), ("temperature_reference", t.temperature_reference)] {
@@ -701,6 +725,8 @@ struct Panel {
     asperity: Vec<f64>,
     mu: Vec<f64>,
     fluid: Vec<f64>,
+    /// Held ahead of a starved meniscus.
+    starved: Vec<bool>,
     converged_once: bool,
 }
 
@@ -722,7 +748,9 @@ pub struct SkirtFilm {
     params: SkirtParameters,
     pressure_map: PressureMap,
     layout: Layout,
+    /// The compliance on the solved half panel, and as given (full panel).
     compliance: Option<Arc<ComplianceMatrix>>,
+    compliance_full: Option<Arc<ComplianceMatrix>>,
     panels: [Panel; 2],
     /// Fixed-point iterations of the last `loads` call (both panels).
     pub last_iterations: usize,
@@ -761,16 +789,20 @@ struct PanelLoads {
 impl SkirtFilm {
     pub fn new(params: SkirtParameters) -> Result<Self, String> {
         params.validate()?;
-        let (ni, nj) = (params.nodes_axial, params.nodes_circumferential);
+        let (ni, nc) = (params.nodes_axial, params.nodes_circumferential);
+        // The film is symmetric about the panel's axis ψ = 0 (geometry (G-1) and squeeze are even
+        // in ψ, nothing slides round the bore): the half from the arc edge to the axis is solved,
+        // with a symmetry line on the axis, on the same nodes as the full 27 × 47 grid.
+        let nj = nc.div_ceil(2);
         let (l, w, r) = (params.skirt_length, params.skirt_arc_length, params.bore_radius);
         let grid = Grid {
             nx: ni - 1,
             nz: nj - 1,
             lx: l,
-            lz: w,
+            lz: 0.5 * w,
             x_boundary: XBoundary::Open { lower: Boundary::AMBIENT, upper: Boundary::AMBIENT },
             z_lower: Boundary::AMBIENT,
-            z_upper: Boundary::AMBIENT,
+            z_upper: Boundary::Symmetry,
         };
         let mu0 = params.lubricant.viscosity(CELSIUS_ZERO_K + 100.0, 0.0, 0.0);
         let k = Reynolds::new(grid, mu0)?;
@@ -785,11 +817,12 @@ impl SkirtFilm {
                 base[k.index(i, j)] = params.centred_gap(l - k.node_x(i), psi[j]);
             }
         }
-        let compliance = match &params.compliance {
+        let compliance_full = match &params.compliance {
             SkirtCompliance::Rigid => None,
-            SkirtCompliance::UniformWall { thickness, youngs_modulus, poisson_ratio } => Some(Arc::new(ComplianceMatrix::uniform_wall(ni, nj, w, r, *thickness, *youngs_modulus, *poisson_ratio)?)),
+            SkirtCompliance::UniformWall { thickness, youngs_modulus, poisson_ratio } => Some(Arc::new(ComplianceMatrix::uniform_wall(ni, nc, w, r, *thickness, *youngs_modulus, *poisson_ratio)?)),
             SkirtCompliance::Matrix(m) => Some(m.clone()),
         };
+        let compliance = compliance_full.as_ref().map(|c| Arc::new(c.fold_symmetric()));
         let panel = |side| Panel {
             side,
             k: k.clone(),
@@ -802,12 +835,13 @@ impl SkirtFilm {
             asperity: vec![0.0; n],
             mu: vec![mu0; n],
             fluid: vec![1.0; n],
+            starved: vec![false; n],
             converged_once: false,
         };
         let z = || vec![0.0; n];
         let scratch = Scratch { h: z(), dhdt: z(), mu_star: z(), phi: z(), shear: z(), squeeze_factor: z(), rho: z(), load: z(), new_deflection: z(), dp: z(), d_dhdt: z() };
         let pressure_map = PressureMap::new(&params.lubricant, CELSIUS_ZERO_K + 100.0, params.compressible)?;
-        Ok(SkirtFilm { pressure_map, params, layout: Layout { ni, nj, frac, height, cos }, compliance, panels: [panel(1.0), panel(-1.0)], last_iterations: 0, scratch })
+        Ok(SkirtFilm { pressure_map, params, layout: Layout { ni, nj, frac, height, cos }, compliance, compliance_full, panels: [panel(1.0), panel(-1.0)], last_iterations: 0, scratch })
     }
 
     pub fn parameters(&self) -> &SkirtParameters {
@@ -815,8 +849,9 @@ impl SkirtFilm {
     }
 
     /// Film pressure (Pa), gap (m), asperity pressure (Pa) and fluid fraction per node of the
-    /// last solution, of the thrust (`thrust` = true) or anti-thrust panel; node index
-    /// i_axial · n_circumferential + j.
+    /// last solution, of the thrust (`thrust` = true) or anti-thrust panel, on the solved half
+    /// panel: node index i_axial · (n_circumferential + 1)/2 + j, i_axial from the skirt bottom,
+    /// j from the arc edge (0) to the panel's axis.
     pub fn panel_fields(&self, thrust: bool) -> (&[f64], &[f64], &[f64], &[f64]) {
         let p = &self.panels[if thrust { 0 } else { 1 }];
         (&p.p, &p.gap, &p.asperity, &p.fluid)
@@ -945,7 +980,8 @@ impl SkirtFilm {
                 if v_slide != 0.0 {
                     // The liner moves down past the piston when V > 0: the leading edge is the top.
                     let rows: Vec<usize> = if v_slide > 0.0 { (0..ni).rev().collect() } else { (0..ni).collect() };
-                    for j in 1..nj - 1 {
+                    panel.starved.fill(false);
+                    for j in 1..nj {
                         for (n, &i) in rows.iter().enumerate() {
                             let q = i * nj + j;
                             let fill = (2.0 * thickness / sc.h[q]).min(1.0);
@@ -954,6 +990,7 @@ impl SkirtFilm {
                                 break;
                             }
                             panel.k.fix_pressure(i, j, 0.0, fill)?;
+                            panel.starved[q] = true;
                         }
                     }
                 }
@@ -1016,7 +1053,7 @@ impl SkirtFilm {
             // The Swift–Stieber film is full except ahead of a starved meniscus.
             if let OilSupply::LinerFilm { thickness } = par.supply {
                 for q in 0..sc.h.len() {
-                    if !panel.k.is_free(q) && q % nj != 0 && q % nj != nj - 1 {
+                    if panel.starved[q] {
                         panel.fluid[q] = (2.0 * thickness / sc.h[q]).min(1.0);
                     }
                 }
@@ -1082,6 +1119,10 @@ impl SkirtFilm {
         let poiseuille_moment = panel.k.weighted_poiseuille_shear_integral(p, |q| phi_fp(q) * (r * panel.side * lay.cos[q % nj] - par.pin_offset));
         out.friction += poiseuille;
         out.friction_moment += poiseuille_moment;
+        // The solved half panel carries half of every integral.
+        for v in [&mut out.hydrodynamic_force, &mut out.hydrodynamic_moment, &mut out.asperity_force, &mut out.asperity_moment, &mut out.friction, &mut out.friction_moment, &mut out.normal] {
+            *v *= 2.0;
+        }
         out
     }
 
@@ -1587,7 +1628,7 @@ mod tests {
             for (a, b) in d.iter().zip(&pan.deflection) {
                 assert!((a - b).abs() < par.tolerance * par.roughness, "{a} vs {b}");
             }
-            let m = ComplianceMatrix::parse(&c.to_text()).unwrap();
+            let m = ComplianceMatrix::parse(&f.compliance_full.clone().unwrap().to_text()).unwrap();
             let mut g = SkirtFilm::new(SkirtParameters { compliance: SkirtCompliance::Matrix(Arc::new(m)), ..par }).unwrap();
             let l2 = g.loads(&x, &op(8.0)).unwrap();
             assert!(rel(l2.force, l.force) < 1e-12, "{} {}", l2.force, l.force);
