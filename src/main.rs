@@ -696,18 +696,26 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         };
         let mut k = Reynolds::new(grid, 0.01)?;
         k.set_speed(-8.0)?;
+        let n = k.len();
+        let (mut base, mut cos, mut frac) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        for i in 0..ni {
+            for j in 0..k.grid().nodes_z() {
+                let q = k.index(i, j);
+                let psi = (k.node_z(j) - 0.5 * par.skirt_arc_length) / par.bore_radius;
+                base[q] = par.centred_gap(par.skirt_length - k.node_x(i), psi);
+                cos[q] = psi.cos();
+                frac[q] = k.node_x(i) / par.skirt_length;
+            }
+        }
+        let (mut h, zero) = (vec![0.0; n], vec![0.0; n]);
         let wobble = |i: usize| 6e-6 + 2e-6 * (i as f64 * 2.0 * PI / 500.0).sin();
         let solve = time_us(9, 500, |i| {
             let (e_t, e_b) = (wobble(i), 0.5 * wobble(i + 125));
-            k.set_film_fn(
-                |x, z| {
-                    let psi = (z - 0.5 * par.skirt_arc_length) / par.bore_radius;
-                    par.centred_gap(par.skirt_length - x, psi) - (e_b + (e_t - e_b) * x / par.skirt_length) * psi.cos()
-                },
-                |_, _| 0.0,
-            )?;
-            let info = k.solve_reynolds()?;
-            if std::env::var("SKIRT_DEBUG").is_ok() { eprintln!("{info:?}"); }
+            for q in 0..n {
+                h[q] = base[q] - (e_b + (e_t - e_b) * frac[q]) * cos[q];
+            }
+            k.set_film(&h, None, &zero)?;
+            k.solve_reynolds()?;
             sink += k.max_pressure();
             Ok(())
         })?;

@@ -1042,7 +1042,8 @@ impl Reynolds {
         }
     }
 
-    /// Orders the nodes with `unknown[k]` column by column; returns (count,
+    /// Orders the nodes with `unknown[k]` column by column (an open film row
+    /// by row where that gives the narrower band); returns (count,
     /// half-bandwidth).
     fn order_unknowns(&mut self, unknown: &[bool]) -> (usize, usize) {
         let (nxn, nzn) = (self.nxn, self.nzn);
@@ -1071,12 +1072,32 @@ impl Reynolds {
         }
         self.order.clear();
         self.idx.iter_mut().for_each(|v| *v = NONE);
-        for &i in &self.cols {
+        // An open film may be ordered row by row instead: the half-bandwidth is about the
+        // most unknowns on one line of the ordering, so take the direction with fewer
+        // (e.g. a pressurised patch shorter along x than across).
+        let by_rows = self.grid.x_boundary != XBoundary::Periodic && {
+            let per_col = (0..nxn).map(|i| (0..nzn).filter(|&j| unknown[i * nzn + j]).count()).max().unwrap_or(0);
+            let per_row = (0..nzn).map(|j| (0..nxn).filter(|&i| unknown[i * nzn + j]).count()).max().unwrap_or(0);
+            per_row < per_col
+        };
+        if by_rows {
             for j in 0..nzn {
-                let k = i * nzn + j;
-                if unknown[k] {
-                    self.idx[k] = self.order.len() as u32;
-                    self.order.push(k as u32);
+                for i in 0..nxn {
+                    let k = i * nzn + j;
+                    if unknown[k] {
+                        self.idx[k] = self.order.len() as u32;
+                        self.order.push(k as u32);
+                    }
+                }
+            }
+        } else {
+            for &i in &self.cols {
+                for j in 0..nzn {
+                    let k = i * nzn + j;
+                    if unknown[k] {
+                        self.idx[k] = self.order.len() as u32;
+                        self.order.push(k as u32);
+                    }
                 }
             }
         }

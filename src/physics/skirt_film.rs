@@ -848,6 +848,12 @@ impl SkirtFilm {
         &self.params
     }
 
+    /// The compliance matrix of a panel as used (full panel grid; the analytic default when
+    /// `UniformWall`), e.g. to write it as a resource file with [`ComplianceMatrix::to_text`].
+    pub fn compliance_matrix(&self) -> Option<&ComplianceMatrix> {
+        self.compliance_full.as_deref()
+    }
+
     /// Film pressure (Pa), gap (m), asperity pressure (Pa) and fluid fraction per node of the
     /// last solution, of the thrust (`thrust` = true) or anti-thrust panel, on the solved half
     /// panel: node index i_axial · (n_circumferential + 1)/2 + j, i_axial from the skirt bottom,
@@ -1035,9 +1041,6 @@ impl SkirtFilm {
             }
             if iterations >= par.max_iterations {
                 return Err(format!("skirt film: the film did not converge in {} fixed-point iterations (deflection change {change_c:.2e} σ, relative pressure change {change_r:.2e}) at {pos:?}", par.max_iterations));
-            }
-            if std::env::var("SKIRT_DEBUG").is_ok() {
-                eprintln!("it {iterations}: change_c {change_c:.3e} change_r {change_r:.3e}");
             }
             mixer.step(&mut x, &g);
         }
@@ -1628,7 +1631,7 @@ mod tests {
             for (a, b) in d.iter().zip(&pan.deflection) {
                 assert!((a - b).abs() < par.tolerance * par.roughness, "{a} vs {b}");
             }
-            let m = ComplianceMatrix::parse(&f.compliance_full.clone().unwrap().to_text()).unwrap();
+            let m = ComplianceMatrix::parse(&f.compliance_matrix().unwrap().to_text()).unwrap();
             let mut g = SkirtFilm::new(SkirtParameters { compliance: SkirtCompliance::Matrix(Arc::new(m)), ..par }).unwrap();
             let l2 = g.loads(&x, &op(8.0)).unwrap();
             assert!(rel(l2.force, l.force) < 1e-12, "{} {}", l2.force, l.force);
@@ -1664,7 +1667,8 @@ mod tests {
 
     // 9. Profile from a table equal to the parabolic barrel at 0.1 mm spacing: the same loads
     //    within 1e-3 (the interpolation error of the barrel, ~Δd²·δ''/8 ≈ 1e-3 µm); the parser
-    //    skips comments and a header and rejects unsorted rows.
+    //    skips comments and a header and rejects unsorted rows; the bundled resource
+    //    fmu/piston_skirt/resources/skirt_profile_crf450r.csv is the default barrel.
     #[test]
     fn tabulated_profile_reproduces_the_barrel() {
         let par = SkirtParameters::default();
@@ -1679,6 +1683,14 @@ mod tests {
         let b = SkirtFilm::new(SkirtParameters { profile: SkirtProfile::Table(table), ..par }).unwrap().loads(&x, &op(5.0)).unwrap();
         assert!(rel(a.force, b.force) < 1e-3 && rel(a.moment, b.moment) < 1e-3, "{a:?} {b:?}");
         assert!(ProfileTable::parse("0,1e-6\n0,2e-6\n").unwrap_err().contains("increase"));
+        // The bundled resource table is the same barrel (0.5 mm rows: interpolation error
+        // Δd² δ''/8 ≈ 6e-9 m; checked to 1e-8 m every 0.1 mm).
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/piston_skirt/resources/skirt_profile_crf450r.csv");
+        let bundled = ProfileTable::read(&path).unwrap();
+        for q in 0..=270 {
+            let d = q as f64 * 1e-4;
+            assert!((bundled.drop_at(d) - par.profile.drop_at(d, par.skirt_length)).abs() < 1e-8, "{d}");
+        }
         assert!(ProfileTable::parse("0;1\n").unwrap_err().contains("line 1"));
     }
 
@@ -1737,5 +1749,58 @@ mod tests {
             Err(e) => assert!(e.contains("did not converge"), "{e}"),
         }
         assert!(ComplianceMatrix::parse("3 3\n0 99 1e-12\n").unwrap_err().contains("outside"));
+    }
+    // 12. Timing (ignored): one thrust-panel solve as in `loads` (the film of the default skirt
+    //     at a drifting position, the kernel warm-started) and one full `loads`, the minimum and
+    //     median of 15 batches, in thread CPU time (other load on the machine does not count). cargo test --release --lib skirt_film -- --ignored --nocapture timing
+    #[test]
+    #[ignore]
+    fn timing() {
+        // Thread CPU time, so that other processes on the machine do not count.
+        struct Instant(f64);
+        impl Instant {
+            fn now() -> Self {
+                let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+                // SAFETY: clock_gettime writes the timespec it is given.
+                unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+                Instant(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+            }
+            fn elapsed(&self) -> std::time::Duration {
+                std::time::Duration::from_secs_f64(Instant::now().0 - self.0)
+            }
+        }
+        let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
+        let o = op(8.0);
+        let x = |i: usize| {
+            let e = 6e-6 + 2e-6 * (i as f64 * 0.0126).sin();
+            pos(e, 0.5 * e, 1e-3, -5e-4)
+        };
+        f.loads(&x(0), &o).unwrap();
+        let stats = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            (v[0], v[v.len() / 2])
+        };
+        let (mut solve, mut loads) = (vec![], vec![]);
+        let mut i = 0;
+        for _ in 0..15 {
+            let t = Instant::now();
+            for _ in 0..200 {
+                i += 1;
+                let p = x(i);
+                let pan = &mut f.panels[0];
+                let n = pan.base.len();
+                let h: Vec<f64> = (0..n).map(|q| pan.base[q] - (p.e_bottom + (p.e_top - p.e_bottom) * f.layout.frac[q / f.layout.nj]) * f.layout.cos[q % f.layout.nj]).collect();
+                pan.k.set_film(&h, None, &vec![0.0; n]).unwrap();
+                pan.k.solve_reynolds().unwrap();
+            }
+            solve.push(t.elapsed().as_secs_f64() / 200.0 * 1e6);
+            let t = Instant::now();
+            for _ in 0..20 {
+                i += 1;
+                f.loads(&x(i), &o).unwrap();
+            }
+            loads.push(t.elapsed().as_secs_f64() / 20.0 * 1e6);
+        }
+        eprintln!("panel solve (min, median) {:?} µs; loads {:?} µs; {} fixed-point iterations per loads", stats(solve), stats(loads), f.last_iterations);
     }
 }
