@@ -1750,6 +1750,57 @@ mod tests {
         }
         assert!(ComplianceMatrix::parse("3 3\n0 99 1e-12\n").unwrap_err().contains("outside"));
     }
+    // 13. The half panel is the full panel: the full 27 × 47 grid (ambient on both arc edges),
+    //     solved with the same film mirrored, carries the same lateral force and moment as
+    //     `loads` on the half (1e-10), for a drifting and a tilted skirt (isoviscous smooth film,
+    //     so the full film is the kernel's plain equation).
+    #[test]
+    fn half_panel_equals_full_panel() {
+        let par = SkirtParameters { lubricant: Lubricant::isoviscous(0.01, 860.0).unwrap(), compressible: false, flow_factors: false, ..SkirtParameters::default() };
+        for (x, v) in [(pos(5e-6, 5e-6, 1e-3, 1e-3), 6.0), (pos(6e-6, -4e-6, 0.0, 0.0), -6.0)] {
+            let mut f = SkirtFilm::new(par.clone()).unwrap();
+            let l = f.loads(&x, &op(v)).unwrap();
+            let (ni, nc, nh) = (27, 47, 24);
+            let grid = Grid {
+                nx: ni - 1,
+                nz: nc - 1,
+                lx: par.skirt_length,
+                lz: par.skirt_arc_length,
+                x_boundary: XBoundary::Open { lower: Boundary::AMBIENT, upper: Boundary::AMBIENT },
+                z_lower: Boundary::AMBIENT,
+                z_upper: Boundary::AMBIENT,
+            };
+            let (mut force, mut moment) = (0.0, 0.0);
+            for side in 0..2 {
+                let pan = &f.panels[side];
+                let mut k = Reynolds::new(grid, 0.01).unwrap();
+                k.set_speed(-v).unwrap();
+                let n = ni * nc;
+                let (mut h, mut d) = (vec![0.0; n], vec![0.0; n]);
+                for i in 0..ni {
+                    let fr = i as f64 / (ni - 1) as f64;
+                    let vel = x.v_bottom + (x.v_top - x.v_bottom) * fr;
+                    for j in 0..nc {
+                        let jh = if j < nh { j } else { nc - 1 - j };
+                        let c = pan.side * f.layout.cos[jh];
+                        h[i * nc + j] = pan.gap[i * nh + jh];
+                        d[i * nc + j] = -vel * c;
+                    }
+                }
+                k.set_film(&h, None, &d).unwrap();
+                k.solve_reynolds().unwrap();
+                let [fy, m] = k.pressure_integral(|i, j| {
+                    let jh = if j < nh { j } else { nc - 1 - j };
+                    let c = pan.side * f.layout.cos[jh];
+                    [-c, -c * f.layout.height[i]]
+                });
+                force += fy;
+                moment += m;
+            }
+            assert!(rel(l.hydrodynamic_force, force) < 1e-10 && rel(l.hydrodynamic_moment, moment) < 1e-10, "{} vs {force}, {} vs {moment}", l.hydrodynamic_force, l.hydrodynamic_moment);
+        }
+    }
+
     // 12. Timing (ignored): one thrust-panel solve as in `loads` (the film of the default skirt
     //     at a drifting position, the kernel warm-started) and one full `loads`, the minimum and
     //     median of 15 batches, in thread CPU time (other load on the machine does not count). cargo test --release --lib skirt_film -- --ignored --nocapture timing
