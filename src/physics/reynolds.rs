@@ -2202,18 +2202,12 @@ mod tests {
         }
     }
 
-    // 6. Transient JFO on a periodic film with no pressure (U > 0, uniform
-    //    gap opening then closing): the film content is only transported, so
-    //    the stored volume changes exactly by the imposed boundary flows
-    //    (1e-12), θ stays in [0, 1], and a closing gap refills the film
-    //    (pressure builds again once θ reaches 1).
-    #[test]
-    fn transient_mass_balance_and_reformation() {
-        let (r, c) = (0.02, 20e-6);
+    /// The film of test 6: periodic, fed at one node, sliding at 5 m/s.
+    fn transient_film() -> Reynolds {
         let mut k = strip(
             48,
             8,
-            2.0 * PI * r,
+            2.0 * PI * 0.02,
             0.015,
             XBoundary::Periodic,
             Boundary::AMBIENT,
@@ -2221,31 +2215,46 @@ mod tests {
         );
         k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
         k.set_speed(5.0).unwrap();
+        k
+    }
+
+    /// Runs `steps` JFO steps of the gap opening and closing (e = 0.7 sin 50t) and checks the
+    /// mass balance of every step (1e-10 of the flows), the storage rate and θ ∈ [0, 1].
+    /// Returns whether the film cavitated.
+    fn transient_balance(k: &mut Reynolds, steps: usize) -> bool {
+        let (r, c) = (0.02, 20e-6);
         let dt = 2e-4;
-        let vol = |k: &Reynolds| k.stored_volume();
         let mut v0: Option<f64> = None;
         let mut saw_cavitation = false;
-        for s in 0..200 {
-            let t = s as f64 * dt;
-            let e = 0.7 * (50.0 * t).sin();
+        for s in 0..steps {
+            let e = 0.7 * (50.0 * s as f64 * dt).sin();
             k.set_film_fn(|x, _| c * (1.0 - e * (x / r).cos()), |_, _| 0.0)
                 .unwrap();
             k.step(dt).unwrap();
-            let v1 = vol(&k);
+            let v1 = k.stored_volume();
             let f = k.flows();
             if let Some(v0) = v0 {
                 let bal = (v1 - v0) - (f.supply - f.z_lower - f.z_upper) * dt;
                 let scale = (f.supply.abs() + f.z_lower.abs() + f.z_upper.abs()) * dt;
                 assert!(bal.abs() < 1e-10 * scale, "step {s}: {bal} vs {scale}");
-            }
-            if let Some(v0) = v0 {
                 assert!((f.storage_rate * dt - (v1 - v0)).abs() <= 1e-10 * v1);
             }
             assert!(k.fluid_fraction().iter().all(|&t| (0.0..=1.0).contains(&t)));
             saw_cavitation |= k.fluid_fraction().iter().any(|&t| t < 0.99);
             v0 = Some(v1);
         }
-        assert!(saw_cavitation);
+        saw_cavitation
+    }
+
+    // 6. Transient JFO on a periodic film with no pressure (U > 0, uniform
+    //    gap opening then closing): the film content is only transported, so
+    //    the stored volume changes exactly by the imposed boundary flows
+    //    (1e-10 of the flows per step), θ stays in [0, 1], and a closing gap refills the film
+    //    (pressure builds again once θ reaches 1).
+    #[test]
+    fn transient_mass_balance_and_reformation() {
+        let mut k = transient_film();
+        assert!(transient_balance(&mut k, 200));
         assert!(k.max_pressure() > 0.0);
     }
 
@@ -2524,42 +2533,13 @@ mod tests {
     //     exactly by the boundary flows at every step (1e-10 of the flows).
     #[test]
     fn transient_mass_balance_with_flow_factors() {
-        let (r, c) = (0.02, 20e-6);
-        let mut k = strip(
-            48,
-            8,
-            2.0 * PI * r,
-            0.015,
-            XBoundary::Periodic,
-            Boundary::AMBIENT,
-            Boundary::AMBIENT,
-        );
-        k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
-        k.set_speed(5.0).unwrap();
+        let mut k = transient_film();
         let n = k.len();
         let fx: Vec<f64> = (0..n).map(|q| 0.5 + 0.05 * (q % 9) as f64).collect();
         let fz: Vec<f64> = (0..n).map(|q| 0.7 + 0.03 * (q % 5) as f64).collect();
         let hs: Vec<f64> = (0..n).map(|q| 0.3e-6 * ((q % 11) as f64 - 5.0)).collect();
         k.set_flow_factors(&fx, &fz, Some(&hs)).unwrap();
-        let dt = 2e-4;
-        let mut v0: Option<f64> = None;
-        let mut saw_cavitation = false;
-        for s in 0..100 {
-            let e = 0.7 * (50.0 * s as f64 * dt).sin();
-            k.set_film_fn(|x, _| c * (1.0 - e * (x / r).cos()), |_, _| 0.0)
-                .unwrap();
-            k.step(dt).unwrap();
-            let v1 = k.stored_volume();
-            let f = k.flows();
-            if let Some(v0) = v0 {
-                let bal = (v1 - v0) - (f.supply - f.z_lower - f.z_upper) * dt;
-                let scale = (f.supply.abs() + f.z_lower.abs() + f.z_upper.abs()) * dt;
-                assert!(bal.abs() < 1e-10 * scale, "step {s}: {bal} vs {scale}");
-            }
-            saw_cavitation |= k.fluid_fraction().iter().any(|&t| t < 0.99);
-            v0 = Some(v1);
-        }
-        assert!(saw_cavitation);
+        assert!(transient_balance(&mut k, 100));
     }
 
     // 14. squeeze_sensitivity against central differences of the Swift–Stieber pressure in

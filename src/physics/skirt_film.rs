@@ -672,7 +672,7 @@ impl SkirtParameters {
                 return Err(format!("skirt film: {n} must be in [3, 2001], got {v}"));
             }
         }
-        if self.nodes_circumferential % 2 == 0 || self.nodes_circumferential < 5 {
+        if self.nodes_circumferential.is_multiple_of(2) || self.nodes_circumferential < 5 {
             return Err(format!("skirt film: nodes_circumferential must be odd and >= 5 (a node on the panel's axis), got {}", self.nodes_circumferential));
         }
         self.profile.validate(self.skirt_length)?;
