@@ -720,6 +720,8 @@ struct Panel {
     /// Film pressure (Pa) and dp/dq per node of the last solution.
     p: Vec<f64>,
     dp_dq: Vec<f64>,
+    /// Patir–Cheng φ_f, φ_fs per node and φ_fp per east x-face.
+    shear_factors: Vec<[f64; 3]>,
     // Last solution, per node.
     gap: Vec<f64>,
     asperity: Vec<f64>,
@@ -831,6 +833,7 @@ impl SkirtFilm {
             p_rheology: vec![0.0; n],
             p: vec![0.0; n],
             dp_dq: vec![1.0; n],
+            shear_factors: vec![[1.0, 0.0, 1.0]; n],
             gap: vec![0.0; n],
             asperity: vec![0.0; n],
             mu: vec![mu0; n],
@@ -1049,6 +1052,14 @@ impl SkirtFilm {
             let rate = v_slide.abs() / sc.h[q];
             panel.mu[q] = par.lubricant.try_viscosity(t_liner, panel.p[q], rate)?;
             panel.dp_dq[q] = map.slope(&par.lubricant, t_liner, panel.p[q]);
+            // Shear-stress factors φ_f, φ_fs at the node and φ_fp on its east x-face.
+            panel.shear_factors[q] = if par.flow_factors {
+                let s = contact::shear_stress_factors(sc.h[q] / sigma);
+                let e = (q + nj).min(n - 1);
+                [s.phi_f, s.phi_fs, contact::shear_stress_factors(0.5 * (sc.h[q] + sc.h[e]) / sigma).phi_fp]
+            } else {
+                [1.0, 0.0, 1.0]
+            };
         }
         let theta = panel.k.fluid_fraction();
         panel.fluid.copy_from_slice(theta);
@@ -1097,12 +1108,7 @@ impl SkirtFilm {
             out.asperity_moment += fa * a;
             out.normal += (p[q] + panel.asperity[q]) * c.abs() * w[q];
             // Couette and boundary shear (F-1).
-            let (phi_f, phi_fs) = if par.flow_factors {
-                let s = contact::shear_stress_factors(h[q] / par.roughness);
-                (s.phi_f, s.phi_fs)
-            } else {
-                (1.0, 0.0)
-            };
+            let [phi_f, phi_fs, _] = panel.shear_factors[q];
             let tau = -panel.mu[q] * v / h[q] * (phi_f + shear_share * phi_fs) * panel.fluid[q] - par.boundary_friction * panel.asperity[q] * sign_v;
             out.friction += tau * w[q];
             out.friction_moment -= tau * w[q] * arm;
@@ -1110,14 +1116,7 @@ impl SkirtFilm {
             out.max_pressure = out.max_pressure.max(p[q]);
         }
         // Poiseuille shear −φ_fp (h/2) ∂p/∂x on the x-faces.
-        let phi_fp = |q: usize| {
-            if par.flow_factors {
-                let e = (q + nj).min(h.len() - 1);
-                contact::shear_stress_factors(0.5 * (h[q] + h[e]) / par.roughness).phi_fp
-            } else {
-                1.0
-            }
-        };
+        let phi_fp = |q: usize| panel.shear_factors[q][2];
         let poiseuille = -panel.k.weighted_poiseuille_shear_integral(p, phi_fp);
         let poiseuille_moment = panel.k.weighted_poiseuille_shear_integral(p, |q| phi_fp(q) * (r * panel.side * lay.cos[q % nj] - par.pin_offset));
         out.friction += poiseuille;
@@ -1316,7 +1315,16 @@ impl SkirtFilmModel for SkirtFilm {
         let mut out = SkirtLoads::default();
         let mut sides = [PanelLoads::default(); 2];
         for which in 0..2 {
-            iterations += self.solve_panel(which, position, operating)?;
+            iterations += match self.solve_panel(which, position, operating) {
+                Ok(n) => n,
+                Err(e) => {
+                    // Start the next call afresh rather than from a failed iteration.
+                    let panel = &mut self.panels[which];
+                    panel.converged_once = false;
+                    panel.k.reset_warm_start();
+                    return Err(e);
+                }
+            };
             let p = self.panels[which].p.clone();
             sides[which] = self.panel_loads(which, &p, operating, false);
             let mut d = [[0.0; 2]; 2];
@@ -1406,7 +1414,8 @@ mod tests {
     //    so the lateral force and the moment vanish (to 1e-12 of the normal force, resp. of
     //    normal force × skirt length); the friction moment too without a pin offset, and with
     //    one it is exactly −F_z·(−y_pin). Default (CRF450R) film with Roelands, density, flow
-    //    factors; V = ±6 m/s and two liner temperatures.
+    //    factors; V = ±6 m/s and two liner temperatures; the liner-vibration engine (pin offset,
+    //    its Greenwood–Tripp K = 1.198e-4) and the Ricardo E6 set.
     #[test]
     fn centred_skirt_carries_no_net_lateral_load() {
         for (v, t) in [(6.0, T_LINER), (-6.0, CELSIUS_ZERO_K + 80.0)] {
@@ -1422,11 +1431,17 @@ mod tests {
             assert!(l.power_loss > 0.0);
             assert_eq!(l.min_film_thrust, l.min_film_antithrust);
         }
-        let mut f = SkirtFilm::new(SkirtParameters::liner_vibration_gasoline()).unwrap();
+        let lv = SkirtParameters::liner_vibration_gasoline();
+        assert!(rel(lv.asperity.k(), 1.198e-4) < 1e-12);
+        let mut f = SkirtFilm::new(lv).unwrap();
         let l = f.loads(&pos(0.0, 0.0, 0.0, 0.0), &op(5.0)).unwrap();
         let scale = l.normal_force_thrust;
         assert!(l.force.abs() < 1e-12 * scale && l.hydrodynamic_moment.abs() < 1e-12 * scale * 0.028);
         assert!(rel(l.friction_moment, l.friction_force * 0.7e-3) < 1e-10, "{l:?}");
+        // Ricardo E6: 100 µm clearance, the film far from contact.
+        let mut f = SkirtFilm::new(SkirtParameters::ricardo_e6()).unwrap();
+        let l = f.loads(&pos(0.0, 0.0, 0.0, 0.0), &op(-7.0)).unwrap();
+        assert!(l.force.abs() < 1e-12 * l.normal_force_thrust && l.asperity_force == 0.0 && l.min_film_thrust > 99e-6, "{l:?}");
     }
 
     // 2. Signs against the interface convention, at V = ±6 m/s. Displaced towards thrust: the
@@ -1853,5 +1868,16 @@ mod tests {
             loads.push(t.elapsed().as_secs_f64() / 20.0 * 1e6);
         }
         eprintln!("panel solve (min, median) {:?} µs; loads {:?} µs; {} fixed-point iterations per loads", stats(solve), stats(loads), f.last_iterations);
+        let mut g = SkirtFilm::new(SkirtParameters { compressible: false, ..SkirtParameters::default() }).unwrap();
+        let mut incompressible = vec![];
+        for _ in 0..15 {
+            let t = Instant::now();
+            for _ in 0..20 {
+                i += 1;
+                g.loads(&x(i), &o).unwrap();
+            }
+            incompressible.push(t.elapsed().as_secs_f64() / 20.0 * 1e6);
+        }
+        eprintln!("loads, incompressible oil (min, median) {:?} µs", stats(incompressible));
     }
 }
