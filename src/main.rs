@@ -91,6 +91,10 @@ enum Command {
         /// PNG plot of the recorded variables.
         #[arg(long)]
         plot: Option<PathBuf>,
+        /// Engine systems: write the last cycle's plots, summary and CSV into this directory
+        /// (default for the bundled engine: results/<system name>).
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// The two-mass oscillator benchmark: maximum position error against the exact solution for
     /// every algorithm, extrapolation order and macro step, as CSV.
@@ -153,9 +157,9 @@ fn main() -> ExitCode {
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
         Command::OscillatorStudy { system, case } => oscillator_study(&system, case),
-        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot } => {
+        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot, report } => {
             let mut options = SimulateOptions { start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval };
-            simulate(system, &mut options, &output, &record, plot.as_deref())
+            simulate(system, &mut options, &output, &record, plot.as_deref(), report.as_deref())
         }
     };
     match result {
@@ -494,11 +498,15 @@ struct SimulateOptions {
     output_interval: Option<f64>,
 }
 
-fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>) -> Result<(), String> {
+/// The bundled default engine system, run when `simulate` is given none.
+const DEFAULT_SYSTEM: &str = "fmu/systems/ricardo_e6.ssd";
+
+fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>, report_dir: Option<&Path>) -> Result<(), String> {
     let SimulateOptions { start_time, stop_time, step, ref algorithm, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
     let algorithm = algorithm.clone();
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
-    let path = system.unwrap_or_else(|| PathBuf::from("fmu/systems/oscillator/oscillator.ssd"));
+    let bundled = system.is_none();
+    let path = system.unwrap_or_else(|| PathBuf::from(DEFAULT_SYSTEM));
     let system = tribodyn::master::system::System::read(&path)?;
     let mut settings = Settings::for_system(&system)?;
     if let Some(h) = step {
@@ -554,6 +562,14 @@ fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, rec
         println!("  algebraic loop, solved at every communication point: {}", cycle.join(", "));
     }
     println!("  wrote {}", output.display());
+    let report_dir = report_dir.map(Path::to_path_buf).or_else(|| bundled.then(|| PathBuf::from("results").join(&system.name)));
+    if let Some(dir) = report_dir {
+        use tribodyn::master::engine;
+        let report = engine::Report::new(&system, &loaded, &run)?;
+        engine::write(&report, &system, &loaded, &run, &dir)?;
+        print!("{}", report.summary());
+        println!("  wrote the last cycle's plots, summary.txt and {}.csv in {}", system.name, dir.display());
+    }
     if let Some(why) = &run.stopped {
         return Err(format!("the run stopped early: {why} (results so far written)"));
     }

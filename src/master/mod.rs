@@ -2,6 +2,7 @@
 
 pub mod conformance;
 pub mod cosim;
+pub mod engine;
 pub mod import;
 pub mod plot;
 pub mod record;

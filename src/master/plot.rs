@@ -175,3 +175,45 @@ pub fn bars(path: &Path, title: &str, x_label: &str, y_label: &str, bars: &[(f64
         .map_err(|e| fail(&e))?;
     root.present().map_err(|e| fail(&e))
 }
+
+/// One bar per named item (a breakdown), with the names under the bars and the values above.
+pub fn labelled_bars(path: &Path, title: &str, y_label: &str, items: &[(String, f64)]) -> Result<(), String> {
+    register_font()?;
+    let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let root = BitMapBackend::new(path, (1000, 500)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    let top = items.iter().fold(1e-12f64, |m, b| m.max(b.1)) * 1.15;
+    let n = items.len().max(1);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((0..n - 1).into_segmented(), 0.0..top)
+        .map_err(|e| fail(&e))?;
+    let names: Vec<String> = items.iter().map(|i| i.0.clone()).collect();
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .y_desc(y_label)
+        .x_label_formatter(&|v| match v {
+            SegmentValue::CenterOf(i) => names.get(*i).cloned().unwrap_or_default(),
+            _ => String::new(),
+        })
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| fail(&e))?;
+    chart
+        .draw_series(items.iter().enumerate().map(|(i, &(_, y))| {
+            let mut bar = Rectangle::new([(SegmentValue::Exact(i), 0.0), (SegmentValue::Exact(i + 1), y)], COLOURS[i % COLOURS.len()].filled());
+            bar.set_margin(0, 0, 25, 25);
+            bar
+        }))
+        .map_err(|e| fail(&e))?;
+    chart
+        .draw_series(items.iter().enumerate().map(|(i, &(_, y))| {
+            Text::new(format!("{y:.3}"), (SegmentValue::CenterOf(i), y + 0.02 * top), ("sans-serif", 16).into_font())
+        }))
+        .map_err(|e| fail(&e))?;
+    root.present().map_err(|e| fail(&e))
+}

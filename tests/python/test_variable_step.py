@@ -9,6 +9,8 @@ import numpy as np
 
 from conftest import REPO, TRIBODYN
 
+OSCILLATOR = "fmu/systems/oscillator/oscillator.ssd"
+
 # z = (x1, v1, x2, v2); m1 = m2 = 1, k1 = 10, kc = 100, k2 = 1000, undamped (benchmark case 1).
 A = np.array([[0, 1, 0, 0], [-110, 0, 100, 0], [0, 0, 0, 1], [100, 0, -1100, 0]], float)
 Z0 = np.array([0, 100, 0, -100.0])
@@ -21,7 +23,7 @@ def exact(t):
 
 def run(tolerance, tmp_path):
     out = tmp_path / f"vs_{tolerance}.csv"
-    p = subprocess.run([str(TRIBODYN), "simulate", "--algorithm", "gauss-seidel", "--extrapolation", "2", "--step", "1e-3",
+    p = subprocess.run([str(TRIBODYN), "simulate", OSCILLATOR, "--algorithm", "gauss-seidel", "--extrapolation", "2", "--step", "1e-3",
                         "--step-tolerance", str(tolerance), "--output", str(out), "--record", "a.x1,b.x2"],
                        cwd=REPO, capture_output=True, text=True, check=True)
     rows = [[float(x) for x in r] for r in list(csv.reader(out.open()))[1:]]
@@ -42,7 +44,7 @@ def test_tighter_tolerance_means_smaller_steps_and_error(tmp_path):
 
 def max_error(tmp_path, tag, *args, every=1):
     out = tmp_path / f"{tag}.csv"
-    subprocess.run([str(TRIBODYN), "simulate", "--output", str(out), "--record", "a.x1,b.x2", *args],
+    subprocess.run([str(TRIBODYN), "simulate", OSCILLATOR, "--output", str(out), "--record", "a.x1,b.x2", *args],
                    cwd=REPO, capture_output=True, text=True, check=True)
     rows = [[float(x) for x in r] for r in list(csv.reader(out.open()))[1:]][::every]
     return max(max(abs(r[1] - exact(r[0])[0]), abs(r[2] - exact(r[0])[2])) for r in rows)

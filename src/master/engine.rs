@@ -1,0 +1,359 @@
+//! The engine report: what a co-simulated engine system did over its last cycle, per conjunction.
+//!
+//! An engine system is one with a CrankTrain component; its conjunctions are the components whose
+//! FMU is a JournalBearing, JournalBearingOrbit, PistonSkirt or RingPack, found by model
+//! identifier. From the recorded run the report takes the last complete four-stroke cycle
+//! (crank angle in [4πk, 4π(k+1))) and gives, per conjunction, the mean friction power and the
+//! friction mean effective pressure FMEP = ∮P dt / V_d (V_d = π/4·bore²·stroke, the stroke taken
+//! from the recorded piston travel, which includes any offsets), the film extremes, and the
+//! change of the mean power from the cycle before (how periodic the state is). Plots: films,
+//! friction and friction power against crank angle; bearing orbits; crank speed and its engine
+//! orders; the friction-loss breakdown.
+
+use super::cosim::{Loaded, Run};
+use super::import::Slave;
+use super::plot::{self, Series};
+use super::record;
+use super::system::System;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The kind of a conjunction, from its FMU's model identifier.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Bearing,
+    BearingOrbit,
+    Skirt,
+    Rings,
+}
+
+impl Kind {
+    fn of(model_identifier: &str) -> Option<Kind> {
+        match model_identifier {
+            "JournalBearing" => Some(Kind::Bearing),
+            "JournalBearingOrbit" => Some(Kind::BearingOrbit),
+            "PistonSkirt" => Some(Kind::Skirt),
+            "RingPack" => Some(Kind::Rings),
+            _ => None,
+        }
+    }
+
+    /// The outputs that are film thicknesses (m).
+    fn films(self, description: &super::import::Description) -> Vec<String> {
+        match self {
+            Kind::Bearing | Kind::BearingOrbit => vec!["min_film_thickness".into()],
+            Kind::Skirt => vec!["min_film_thrust".into(), "min_film_antithrust".into()],
+            Kind::Rings => description
+                .variables
+                .iter()
+                .filter(|v| v.name.starts_with("ring") && v.name.ends_with("_min_film"))
+                .map(|v| v.name.clone())
+                .collect(),
+        }
+    }
+
+    /// The friction output: a torque on the journal (bearings) or an axial force on the piston.
+    fn friction(self) -> (&'static str, &'static str, f64) {
+        match self {
+            Kind::Bearing | Kind::BearingOrbit => ("friction_torque", "N·m", 1.0),
+            Kind::Skirt | Kind::Rings => ("friction_force", "N", 1.0),
+        }
+    }
+}
+
+/// One conjunction's figures over the last cycle.
+#[derive(Clone, Debug)]
+pub struct Conjunction {
+    pub name: String,
+    pub kind: Kind,
+    pub mean_power: f64,
+    /// Mean power over the cycle before the last, for the periodicity check.
+    pub previous_mean_power: f64,
+    pub fmep: f64,
+    /// Thinnest film over the cycle, per film output.
+    pub min_films: Vec<(String, f64)>,
+    /// Bearings: the range of the friction coefficient over the cycle.
+    pub friction_coefficient: Option<(f64, f64)>,
+}
+
+/// The figures of the last cycle.
+#[derive(Clone, Debug)]
+pub struct Report {
+    pub system: String,
+    pub cycles: usize,
+    pub cycle_time: f64,
+    pub mean_speed_rpm: f64,
+    pub speed_fluctuation_rpm: f64,
+    /// Engine order → amplitude of the crank-speed fluctuation (rpm), orders ½ … 6.
+    pub speed_orders: Vec<(f64, f64)>,
+    pub displacement: f64,
+    pub conjunctions: Vec<Conjunction>,
+    pub wall_seconds: f64,
+    pub real_time_factor: f64,
+    pub macro_steps: usize,
+}
+
+/// Amplitudes of the harmonics k = 1 … n of samples uniform over one period (a discrete Fourier
+/// transform at those bins, mean removed). Over a four-stroke cycle, bin k is engine order k/2.
+pub fn harmonics(samples: &[f64], n: usize) -> Vec<f64> {
+    let m = samples.len() as f64;
+    let mean = samples.iter().sum::<f64>() / m;
+    (1..=n)
+        .map(|k| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (j, x) in samples.iter().enumerate() {
+                let a = 2.0 * PI * (k * j) as f64 / m;
+                re += (x - mean) * a.cos();
+                im -= (x - mean) * a.sin();
+            }
+            2.0 * re.hypot(im) / m
+        })
+        .collect()
+}
+
+/// The name of the CrankTrain component of an engine system.
+pub fn crank_component(system: &System, loaded: &Loaded) -> Option<String> {
+    system
+        .components
+        .iter()
+        .zip(&loaded.fmus)
+        .find(|(_, f)| f.description.model_identifier == "CrankTrain")
+        .map(|(c, _)| c.name.clone())
+}
+
+/// A Real parameter of a component as the system sets it: its binding, else the FMU's start value
+/// (read from an instance initialised with the system's parameters).
+fn parameter(system: &System, loaded: &Loaded, component: &str, name: &str) -> Result<f64, String> {
+    let i = system.components.iter().position(|c| c.name == component).ok_or_else(|| format!("no component '{component}'"))?;
+    let c = &system.components[i];
+    if let Some((_, super::ssv::ParameterValue::Real(x))) = c.parameters.iter().rev().find(|(n, _)| n == name) {
+        return Ok(*x);
+    }
+    let fmu = &loaded.fmus[i];
+    let vr = fmu.description.variable(name)?.value_reference;
+    let mut slave = Slave::instantiate(fmu, &format!("{component}_parameters"))?;
+    slave.apply_values(component, &c.parameters)?;
+    slave.initialize(0.0)?;
+    let mut value = [0.0];
+    slave.get_real(&[vr], &mut value)?;
+    Ok(value[0])
+}
+
+/// The rows of complete cycle `k` (crank angle in [4πk, 4π(k+1))).
+fn cycle_rows<'a>(run: &'a Run, angle: usize, k: f64) -> Vec<&'a Vec<f64>> {
+    run.rows.iter().filter(|r| (r[angle] / (4.0 * PI)).floor() == k).collect()
+}
+
+/// Time-mean of a column over rows (trapezoidal in time, so an output interval may vary).
+fn time_mean(rows: &[&Vec<f64>], column: usize) -> f64 {
+    let mut integral = 0.0;
+    for w in rows.windows(2) {
+        integral += 0.5 * (w[0][column] + w[1][column]) * (w[1][0] - w[0][0]);
+    }
+    let span = rows.last().map_or(0.0, |r| r[0]) - rows.first().map_or(0.0, |r| r[0]);
+    if span > 0.0 { integral / span } else { f64::NAN }
+}
+
+fn column(run: &Run, name: &str) -> Result<usize, String> {
+    run.columns.iter().position(|c| c == name).ok_or_else(|| format!("the run did not record '{name}'"))
+}
+
+impl Report {
+    pub fn new(system: &System, loaded: &Loaded, run: &Run) -> Result<Report, String> {
+        let crank = crank_component(system, loaded).ok_or("the system has no CrankTrain component: not an engine system")?;
+        let angle = column(run, &format!("{crank}.crank_angle"))?;
+        let last_angle = run.rows.last().ok_or("the run recorded nothing")?[angle];
+        let last = (last_angle / (4.0 * PI)).floor() - 1.0;
+        if last < 0.0 {
+            return Err(format!("the run covers {:.2} cycles; the report needs at least one complete cycle", last_angle / (4.0 * PI)));
+        }
+        let rows = cycle_rows(run, angle, last);
+        let before = if last >= 1.0 { cycle_rows(run, angle, last - 1.0) } else { Vec::new() };
+        let cycle_time = rows.last().unwrap()[0] - rows.first().unwrap()[0];
+        let speed = column(run, &format!("{crank}.crank_speed"))?;
+        let rpm = 30.0 / PI;
+        let speeds: Vec<f64> = rows.iter().map(|r| r[speed] * rpm).collect();
+        let (lo, hi) = speeds.iter().fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+        let piston = column(run, &format!("{crank}.piston_position"))?;
+        let (zmin, zmax) = rows.iter().fold((f64::MAX, f64::MIN), |(a, b), r| (a.min(r[piston]), b.max(r[piston])));
+        let bore = parameter(system, loaded, &crank, "bore")?;
+        let displacement = PI / 4.0 * bore * bore * (zmax - zmin);
+        let mut conjunctions = Vec::new();
+        for (c, fmu) in system.components.iter().zip(&loaded.fmus) {
+            let Some(kind) = Kind::of(&fmu.description.model_identifier) else { continue };
+            let power = column(run, &format!("{}.power_loss", c.name))?;
+            let mean_power = time_mean(&rows, power);
+            let min_films = kind
+                .films(&fmu.description)
+                .into_iter()
+                .map(|f| {
+                    let i = column(run, &format!("{}.{f}", c.name))?;
+                    Ok((f, rows.iter().map(|r| r[i]).fold(f64::INFINITY, f64::min)))
+                })
+                .collect::<Result<Vec<_>, String>>()?;
+            let friction_coefficient = match kind {
+                Kind::Bearing | Kind::BearingOrbit => {
+                    let i = column(run, &format!("{}.friction_coefficient", c.name))?;
+                    Some(rows.iter().fold((f64::MAX, f64::MIN), |(a, b), r| (a.min(r[i]), b.max(r[i]))))
+                }
+                _ => None,
+            };
+            conjunctions.push(Conjunction {
+                name: c.name.clone(),
+                kind,
+                mean_power,
+                previous_mean_power: if before.len() > 1 { time_mean(&before, power) } else { f64::NAN },
+                fmep: mean_power * cycle_time / displacement,
+                min_films,
+                friction_coefficient,
+            });
+        }
+        let amplitudes = harmonics(&speeds, 12);
+        Ok(Report {
+            system: system.name.clone(),
+            cycles: (last + 1.0) as usize,
+            cycle_time,
+            mean_speed_rpm: time_mean(&rows, speed) * rpm,
+            speed_fluctuation_rpm: hi - lo,
+            speed_orders: amplitudes.iter().enumerate().map(|(k, &a)| ((k + 1) as f64 / 2.0, a)).collect(),
+            displacement,
+            conjunctions,
+            wall_seconds: run.wall_seconds,
+            real_time_factor: run.real_time_factor(),
+            macro_steps: run.macro_steps,
+        })
+    }
+
+    /// The summary as text, one conjunction a line.
+    pub fn summary(&self) -> String {
+        let mut s = String::new();
+        let simulated = self.cycle_time * self.cycles as f64;
+        let _ = writeln!(s, "{}: {} cycles, last cycle {:.2} ms, {} macro steps, {:.3} s wall, real-time factor {:.3} (wall / simulated), {:.3} s wall per cycle",
+            self.system, self.cycles, self.cycle_time * 1e3, self.macro_steps, self.wall_seconds, self.real_time_factor, self.wall_seconds * self.cycle_time / simulated.max(1e-300));
+        let _ = writeln!(s, "  crank speed {:.1} rpm, fluctuation {:.2} rpm peak to peak; displacement {:.1} cm³", self.mean_speed_rpm, self.speed_fluctuation_rpm, self.displacement * 1e6);
+        let orders: Vec<String> = self.speed_orders.iter().take(6).map(|(o, a)| format!("{o}: {a:.2}")).collect();
+        let _ = writeln!(s, "  speed fluctuation by engine order (rpm): {}", orders.join(", "));
+        let total: f64 = self.conjunctions.iter().map(|c| c.mean_power).sum();
+        let _ = writeln!(s, "  {:<10} {:>10} {:>10} {:>9} {:>14}  films (min, µm)", "conjunction", "power (W)", "FMEP (kPa)", "share", "cycle change");
+        for c in &self.conjunctions {
+            let films: Vec<String> = c.min_films.iter().map(|(n, h)| format!("{n} {:.2}", h * 1e6)).collect();
+            let change = (c.mean_power - c.previous_mean_power) / c.mean_power;
+            let mut line = format!("  {:<10} {:>10.2} {:>10.3} {:>8.1}% {:>13.2e}  {}", c.name, c.mean_power, c.fmep / 1e3, 100.0 * c.mean_power / total, change, films.join(", "));
+            if let Some((lo, hi)) = c.friction_coefficient {
+                let _ = write!(line, "; friction coefficient {lo:.4} … {hi:.4}");
+            }
+            let _ = writeln!(s, "{line}");
+        }
+        let _ = writeln!(s, "  {:<10} {:>10.2} {:>10.3}", "total", total, total * self.cycle_time / self.displacement / 1e3);
+        s
+    }
+}
+
+fn named(v: &[(String, Vec<(f64, f64)>)]) -> Vec<Series<'_>> {
+    v.iter().map(|(l, p)| Series { label: l, points: p.clone() }).collect()
+}
+
+/// The plots of the last cycle and the summary file, into `out`.
+pub fn write(report: &Report, system: &System, loaded: &Loaded, run: &Run, out: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let crank = crank_component(system, loaded).ok_or("no CrankTrain component")?;
+    let angle = column(run, &format!("{crank}.crank_angle"))?;
+    let cycle = column(run, &format!("{crank}.cycle_angle"))?;
+    let last = (run.rows.last().ok_or("nothing recorded")?[angle] / (4.0 * PI)).floor() - 1.0;
+    let rows = cycle_rows(run, angle, last);
+    let against = |name: &str, scale: f64| -> Result<Vec<(f64, f64)>, String> {
+        let i = column(run, name)?;
+        Ok(rows.iter().map(|r| (r[cycle].to_degrees(), r[i] * scale)).collect())
+    };
+    let mut films = Vec::new();
+    let mut power = Vec::new();
+    let mut torques = Vec::new();
+    let mut forces = Vec::new();
+    let mut labels = Vec::new();
+    for c in &report.conjunctions {
+        for (f, _) in &c.min_films {
+            labels.push(format!("{}.{f}", c.name));
+            films.push(against(&format!("{}.{f}", c.name), 1e6)?);
+        }
+        power.push((c.name.clone(), against(&format!("{}.power_loss", c.name), 1.0)?));
+        let (friction, _, scale) = c.kind.friction();
+        let series = (c.name.clone(), against(&format!("{}.{friction}", c.name), scale)?);
+        match c.kind {
+            Kind::Bearing | Kind::BearingOrbit => torques.push(series),
+            _ => forces.push(series),
+        }
+    }
+    let film_series: Vec<Series> = labels.iter().zip(&films).map(|(l, p)| Series { label: l, points: p.clone() }).collect();
+    let title = |what: &str| format!("{}: {what} (cycle {})", report.system, report.cycles);
+    plot::lines(&out.join("films.png"), &title("minimum film thickness"), "crank angle (deg)", "film (µm)", &film_series)?;
+    plot::lines(&out.join("friction_power.png"), &title("friction power"), "crank angle (deg)", "power (W)", &named(&power))?;
+    if !torques.is_empty() {
+        plot::lines(&out.join("bearing_friction_torque.png"), &title("bearing friction torque on the journal"), "crank angle (deg)", "torque (N·m)", &named(&torques))?;
+    }
+    if !forces.is_empty() {
+        plot::lines(&out.join("piston_friction_force.png"), &title("friction force on the piston"), "crank angle (deg)", "force (N)", &named(&forces))?;
+    }
+    // Bearing orbits in clearance units: a JournalBearing's journal comes from what drives its
+    // journal_x/journal_y inputs; a JournalBearingOrbit computes its own.
+    for c in &report.conjunctions {
+        let source = |input: &str| -> String {
+            system
+                .connections
+                .iter()
+                .find(|k| k.to_component == c.name && k.to_connector == input)
+                .map(|k| format!("{}.{}", k.from_component, k.from_connector))
+                .unwrap_or_else(|| format!("{}.{input}", c.name))
+        };
+        let (x, y) = match c.kind {
+            Kind::Bearing => (source("journal_x"), source("journal_y")),
+            Kind::BearingOrbit => (format!("{}.journal_x", c.name), format!("{}.journal_y", c.name)),
+            _ => continue,
+        };
+        let clearance = parameter(system, loaded, &c.name, "radial_clearance")?;
+        let (ix, iy) = (column(run, &x)?, column(run, &y)?);
+        let points: Vec<(f64, f64)> = rows.iter().map(|r| (r[ix] / clearance, r[iy] / clearance)).collect();
+        plot::orbit(&out.join(format!("orbit_{}.png", c.name)), &format!("{}: journal orbit, {} (cycle {})", report.system, c.name, report.cycles), &points)?;
+    }
+    let speed = column(run, &format!("{crank}.crank_speed"))?;
+    let trace: Vec<(f64, f64)> = run.rows.iter().map(|r| (r[angle].to_degrees(), r[speed] * 30.0 / PI)).collect();
+    plot::lines(&out.join("crank_speed.png"), &format!("{}: crank speed", report.system), "crank angle (deg)", "speed (rpm)", &[Series { label: "crank_speed", points: trace }])?;
+    plot::bars(&out.join("crank_speed_orders.png"), &title("crank-speed fluctuation by engine order"), "engine order", "amplitude (rpm)", &report.speed_orders)?;
+    let breakdown: Vec<(String, f64)> = report.conjunctions.iter().map(|c| (c.name.clone(), c.fmep / 1e3)).collect();
+    plot::labelled_bars(&out.join("friction_breakdown.png"), &title("friction mean effective pressure by conjunction"), "FMEP (kPa)", &breakdown)?;
+    let summary = report.summary();
+    std::fs::write(out.join("summary.txt"), &summary).map_err(|e| format!("{}: {e}", out.join("summary.txt").display()))?;
+    let columns: Vec<&str> = run.columns.iter().map(|s| s.as_str()).collect();
+    record::write_csv(&out.join(format!("{}.csv", report.system)), &columns, &run.rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The DFT bins give back the amplitudes of a sum of harmonics exactly (to rounding), and
+    /// nothing at bins that are absent.
+    #[test]
+    fn harmonics_recover_a_sum_of_cosines() {
+        let n = 720;
+        let samples: Vec<f64> = (0..n)
+            .map(|j| {
+                let a = 2.0 * PI * j as f64 / n as f64;
+                1800.0 + 3.0 * (a + 0.3).cos() + 0.5 * (4.0 * a - 1.0).sin()
+            })
+            .collect();
+        let h = harmonics(&samples, 6);
+        assert!((h[0] - 3.0).abs() < 1e-10 && (h[3] - 0.5).abs() < 1e-10, "{h:?}");
+        for k in [1, 2, 4, 5] {
+            assert!(h[k] < 1e-10, "bin {} = {}", k + 1, h[k]);
+        }
+    }
+
+    /// The trapezoidal time mean is exact for a linear signal on an uneven grid.
+    #[test]
+    fn time_mean_is_exact_for_a_linear_signal() {
+        let rows: Vec<Vec<f64>> = [0.0, 0.1, 0.4, 0.5, 1.0].iter().map(|&t| vec![t, 2.0 + 3.0 * t]).collect();
+        let refs: Vec<&Vec<f64>> = rows.iter().collect();
+        assert!((time_mean(&refs, 1) - 3.5).abs() < 1e-14);
+    }
+}
