@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrankTrain" guid="{17490388-c007-cf10-6d34-097227329265}" description="Crank-slider kinematics and dynamics with cylinder gas pressure, bearing loads and floating main journals" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrankTrain" guid="{d1e81a98-d078-66f5-16bc-d359f5fc03dc}" description="Crank-slider kinematics and dynamics with cylinder gas pressure, bearing loads and floating main journals" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrankTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -34,6 +34,14 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
@@ -408,6 +416,70 @@
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 86 -->
+    <ScalarVariable name="bearing1_stiffness_xx" valueReference="81" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 87 -->
+    <ScalarVariable name="bearing1_stiffness_xy" valueReference="82" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 88 -->
+    <ScalarVariable name="bearing1_stiffness_yx" valueReference="83" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 89 -->
+    <ScalarVariable name="bearing1_stiffness_yy" valueReference="84" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 90 -->
+    <ScalarVariable name="bearing1_damping_xx" valueReference="85" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 91 -->
+    <ScalarVariable name="bearing1_damping_xy" valueReference="86" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 92 -->
+    <ScalarVariable name="bearing1_damping_yx" valueReference="87" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 93 -->
+    <ScalarVariable name="bearing1_damping_yy" valueReference="88" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 94 -->
+    <ScalarVariable name="bearing2_stiffness_xx" valueReference="89" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 95 -->
+    <ScalarVariable name="bearing2_stiffness_xy" valueReference="90" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 96 -->
+    <ScalarVariable name="bearing2_stiffness_yx" valueReference="91" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 97 -->
+    <ScalarVariable name="bearing2_stiffness_yy" valueReference="92" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 98 -->
+    <ScalarVariable name="bearing2_damping_xx" valueReference="93" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 99 -->
+    <ScalarVariable name="bearing2_damping_xy" valueReference="94" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 100 -->
+    <ScalarVariable name="bearing2_damping_yx" valueReference="95" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 101 -->
+    <ScalarVariable name="bearing2_damping_yy" valueReference="96" description="Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 102 -->
     <ScalarVariable name="crankpin_relative_speed" valueReference="80" description="Crank speed relative to the con-rod (the crank pin&apos;s journal speed in the con-rod frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
@@ -450,7 +522,7 @@
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
@@ -489,7 +561,7 @@
       <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

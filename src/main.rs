@@ -693,5 +693,27 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }
+    bench_engine()
+}
+
+/// The bundled default engine system, its default experiment and master settings (one thread:
+/// Gauss–Seidel), five times: the median wall time per cycle and per simulated second.
+fn bench_engine() -> Result<(), String> {
+    use tribodyn::master::cosim::{self, Loaded, Settings};
+    let system = tribodyn::master::system::System::read(Path::new(DEFAULT_SYSTEM))?;
+    let settings = Settings::for_system(&system)?;
+    let stop = system.default_experiment.ok_or("the default system has no default experiment")?.stop_time;
+    let loaded = Loaded::load(&system)?;
+    let mut per_cycle = Vec::new();
+    let mut rtf = Vec::new();
+    for _ in 0..5 {
+        let run = cosim::simulate(&system, &loaded, &settings, 0.0, stop, &[])?;
+        let report = tribodyn::master::engine::Report::new(&system, &loaded, &run)?;
+        let cycles = stop / report.cycle_time;
+        per_cycle.push(run.wall_seconds / cycles);
+        rtf.push(run.real_time_factor());
+    }
+    json_line("engine_cycle_wall_s", median(per_cycle), "s");
+    json_line("engine_cycle_rtf", median(rtf), "1");
     Ok(())
 }

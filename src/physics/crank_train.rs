@@ -74,7 +74,14 @@ pub struct Feedback {
     pub bearing_friction_torque: f64,
     /// Film forces on main journals 1 and 2, main-bearing frame.
     pub bearing_force: [[f64; 2]; 2],
+    /// The films' linearisation where they gave `bearing_force`: stiffness K_ij = −∂F_i/∂x_j
+    /// and damping C_ij = −∂F_i/∂v_j, row-major (xx, xy, yx, yy). Zero: the force is held.
+    pub bearing_stiffness: [[f64; 4]; 2],
+    pub bearing_damping: [[f64; 4]; 2],
 }
+
+/// A main journal's position and velocity (main-bearing frame).
+type JournalMotion = ([f64; 2], [f64; 2]);
 
 /// State: crank angle (unwrapped) and speed, the rotor's centre of mass and tilts with their
 /// rates, and the work done on the system by everything but inertia (for energy balances).
@@ -196,15 +203,41 @@ impl CrankTrain {
         [(rod, c.crankpin_position), (weight, c.cg_position)]
     }
 
-    /// Time derivative of the state.
-    fn rate(&self, s: &CrankState, f: &Feedback) -> CrankState {
+    /// The film forces on the main journals at state `s`: the fed-back forces, continued from
+    /// the journal motion `reference` at which the films gave them by their linearisation,
+    /// F = F₀ − K (r − r₀) − C (v − v₀). Over a communication step this keeps the stiff
+    /// journal–film loop implicit inside the crank train's integrator (the films' K and C are
+    /// what an interface-Jacobian coupling would use), where a held force is explicit.
+    fn bearing_forces(&self, s: &CrankState, f: &Feedback, reference: &[JournalMotion; 2]) -> [[f64; 2]; 2] {
+        let r = self.journal_positions(s);
+        let v = self.journal_velocities(s);
+        std::array::from_fn(|i| {
+            let (r0, v0) = reference[i];
+            let (k, c) = (f.bearing_stiffness[i], f.bearing_damping[i]);
+            let dr = [r[i][0] - r0[0], r[i][1] - r0[1]];
+            let dv = [v[i][0] - v0[0], v[i][1] - v0[1]];
+            [
+                f.bearing_force[i][0] - k[0] * dr[0] - k[1] * dr[1] - c[0] * dv[0] - c[1] * dv[1],
+                f.bearing_force[i][1] - k[2] * dr[0] - k[3] * dr[1] - c[2] * dv[0] - c[3] * dv[1],
+            ]
+        })
+    }
+
+    fn journal_motion(&self, s: &CrankState) -> [JournalMotion; 2] {
+        let (r, v) = (self.journal_positions(s), self.journal_velocities(s));
+        [(r[0], v[0]), (r[1], v[1])]
+    }
+
+    /// Time derivative of the state, the films linearised about `reference`.
+    fn rate(&self, s: &CrankState, f: &Feedback, reference: &[JournalMotion; 2]) -> CrankState {
         let (k, _, gas, accel, loads) = self.instant(s, f);
         let c = &self.crankshaft;
         let mut rotor_accel = [0.0; 4];
+        let bearing_force = if c.floating { self.bearing_forces(s, f, reference) } else { [[0.0; 2]; 2] };
         if c.floating {
             let mut forces: Vec<([f64; 2], f64)> = self.applied_forces(&loads).to_vec();
-            forces.push((f.bearing_force[0], c.bearing1_position));
-            forces.push((f.bearing_force[1], c.bearing2_position));
+            forces.push((bearing_force[0], c.bearing1_position));
+            forces.push((bearing_force[1], c.bearing2_position));
             let [_, _, tx, ty] = s.rotor;
             let [_, _, txd, tyd] = s.rotor_rate;
             let ip = self.geometry.crank_inertia;
@@ -230,7 +263,7 @@ impl CrankTrain {
         let piston_power = (gas + f.piston_friction_force) * k.z[1] * s.speed;
         let bearing_power = if c.floating {
             let v = self.journal_velocities(s);
-            (0..2).map(|i| f.bearing_force[i][0] * v[i][0] + f.bearing_force[i][1] * v[i][1]).sum()
+            (0..2).map(|i| bearing_force[i][0] * v[i][0] + bearing_force[i][1] * v[i][1]).sum()
         } else {
             0.0
         };
@@ -257,11 +290,32 @@ impl CrankTrain {
         [at(c.bearing1_position), at(c.bearing2_position)]
     }
 
+    /// Internal steps that keep classical Runge–Kutta stable on the linearised films: h·c/m ≤ 1
+    /// and h·√(k/m) ≤ 1 (its stability region reaches 2.78 on the negative real axis and 2.83 on
+    /// the imaginary one), m the smallest mass a journal's film moves — half the rotor's mass, or
+    /// its transverse inertia over the squared lever from the centre of mass.
+    fn film_steps(&self, f: &Feedback, dt: f64) -> usize {
+        let c = &self.crankshaft;
+        if !c.floating {
+            return 1;
+        }
+        let lever = (c.bearing1_position - c.cg_position).abs().max((c.bearing2_position - c.cg_position).abs());
+        let mass = (0.5 * c.mass).min(if lever > 0.0 { c.transverse_inertia / (lever * lever) } else { f64::INFINITY });
+        let (mut damping, mut stiffness) = (0.0f64, 0.0f64);
+        for i in 0..2 {
+            let (k, d) = (f.bearing_stiffness[i], f.bearing_damping[i]);
+            damping = damping.max(d[0].abs() + d[1].abs()).max(d[2].abs() + d[3].abs());
+            stiffness = stiffness.max(k[0].abs() + k[1].abs()).max(k[2].abs() + k[3].abs());
+        }
+        let rate = (damping / mass).max((stiffness / mass).sqrt());
+        if rate.is_finite() && mass > 0.0 { (dt * rate).ceil() as usize } else { 1 }
+    }
+
     /// Advances the state over `dt` with the feedback held, in classical Runge–Kutta steps of at
     /// most `max_step_angle` of crank rotation (and at least one step).
     pub fn advance(&self, s: &mut CrankState, f: &Feedback, dt: f64) {
         let speed = s.speed.abs().max(self.reference_speed.abs()).max(1.0);
-        let n = ((speed * dt / self.max_step_angle).ceil() as usize).max(1);
+        let n = ((speed * dt / self.max_step_angle).ceil() as usize).max(1).max(self.film_steps(f, dt));
         let h = dt / n as f64;
         let add = |a: &CrankState, b: &CrankState, w: f64| CrankState {
             angle: a.angle + w * b.angle,
@@ -270,11 +324,13 @@ impl CrankTrain {
             rotor_rate: std::array::from_fn(|i| a.rotor_rate[i] + w * b.rotor_rate[i]),
             work: a.work + w * b.work,
         };
+        // The films gave their forces (and linearisation) at the journal motion of the start.
+        let reference = self.journal_motion(s);
         for _ in 0..n {
-            let k1 = self.rate(s, f);
-            let k2 = self.rate(&add(s, &k1, h / 2.0), f);
-            let k3 = self.rate(&add(s, &k2, h / 2.0), f);
-            let k4 = self.rate(&add(s, &k3, h), f);
+            let k1 = self.rate(s, f, &reference);
+            let k2 = self.rate(&add(s, &k1, h / 2.0), f, &reference);
+            let k3 = self.rate(&add(s, &k2, h / 2.0), f, &reference);
+            let k4 = self.rate(&add(s, &k3, h), f, &reference);
             let mut next = add(s, &k1, h / 6.0);
             next = add(&next, &k2, h / 3.0);
             next = add(&next, &k3, h / 3.0);
@@ -483,5 +539,52 @@ mod tests {
         let phase = rate * 0.01;
         assert!((s.rotor_rate[2] - 1e-3 * phase.cos()).abs() < 1e-9, "{:?}", s.rotor_rate);
         assert!((s.rotor_rate[3] - 1e-3 * phase.sin()).abs() < 1e-9, "{:?}", s.rotor_rate);
+    }
+
+    /// A linear film F = −K r − C v on each journal (anisotropic, cross-coupled, stiff enough that
+    /// a held force is unstable at the step used). With the film's K and C fed back, one
+    /// communication step of 100 µs gives the journal motion of the film evaluated at every
+    /// instant — here a 1 µs-step run that re-feeds the exact force each step — to 1e-3 of the
+    /// motion (the fine run's own first-order error is ~1e-4 of it); the same step with the force
+    /// held instead blows up.
+    #[test]
+    fn linearised_films_keep_the_journal_loop_implicit() {
+        let k = [2e9, 3e8, -3e8, 1.5e9];
+        let c = [4e6, 5e5, 5e5, 3e6];
+        let film = |r: [f64; 2], v: [f64; 2]| [-k[0] * r[0] - k[1] * r[1] - c[0] * v[0] - c[1] * v[1], -k[2] * r[0] - k[3] * r[1] - c[2] * v[0] - c[3] * v[1]];
+        let feedback = |e: &CrankTrain, s: &CrankState, linearised: bool| {
+            let (r, v) = (e.journal_positions(s), e.journal_velocities(s));
+            let mut f = Feedback { bearing_force: [film(r[0], v[0]), film(r[1], v[1])], ..Default::default() };
+            if linearised {
+                f.bearing_stiffness = [k; 2];
+                f.bearing_damping = [c; 2];
+            }
+            f
+        };
+        for gravity in [9.81, 0.0] {
+            let mut e = engine(SpeedMode::Prescribed, 30e5, true);
+            e.geometry.gravity = gravity;
+            let mut start = e.initial_state(0.3, 188.5);
+            start.rotor = [5e-6, -3e-6, 1e-5, 0.0];
+            start.rotor_rate = [1e-3, 0.0, 0.0, -2e-3];
+            let (dt, n) = (1e-4, 40);
+            let (mut coarse, mut fine, mut held) = (start, start, start);
+            for _ in 0..n {
+                let f = feedback(&e, &coarse, true);
+                e.advance(&mut coarse, &f, dt);
+                for _ in 0..100 {
+                    let f = feedback(&e, &fine, false);
+                    e.advance(&mut fine, &f, dt / 100.0);
+                }
+                let f = feedback(&e, &held, false);
+                e.advance(&mut held, &f, dt);
+            }
+            let size = fine.rotor.iter().chain(&start.rotor).fold(0.0f64, |m, x| m.max(x.abs()));
+            for i in 0..4 {
+                assert!((coarse.rotor[i] - fine.rotor[i]).abs() < 1e-3 * size, "rotor[{i}]: {:e} vs {:e}", coarse.rotor[i], fine.rotor[i]);
+            }
+            let grown = held.rotor.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(!(grown < 100.0 * size), "the held force stayed stable ({grown:e}): the test is not stiff enough");
+        }
     }
 }

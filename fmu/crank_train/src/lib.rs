@@ -97,6 +97,8 @@ pub mod vr {
     pub const BEARING2_FRICTION_TORQUE: u32 = 78;
     pub const CRANKPIN_FRICTION_TORQUE: u32 = 79;
     pub const CRANKPIN_RELATIVE_SPEED: u32 = 80;
+    /// bearing<n>_stiffness_xx … _yy, then bearing<n>_damping_xx … _yy, n = 1, 2: 81 … 96.
+    pub const BEARING_LINEARISATION: u32 = 81;
 }
 
 pub mod ivr {
@@ -121,6 +123,14 @@ const FRICTION: &[u32] = &[
     vr::CRANKPIN_FRICTION_TORQUE,
 ];
 const NONE: &[u32] = &[];
+
+/// A main bearing's film coefficient as an input: with them the crank train continues the
+/// bearing force over a step by the film's linearisation instead of holding it.
+const fn bearing_coefficient(k: u32, name: &'static str, unit: &'static str) -> Variable {
+    Variable::input(vr::BEARING_LINEARISATION + k, name, 0.0)
+        .si(unit)
+        .describe("Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step")
+}
 
 static VARIABLES: &[Variable] = &[
     Variable::parameter(vr::BORE, "bore", 0.0762).unit("m", "mm").min(0.0).describe("Cylinder bore"),
@@ -210,6 +220,22 @@ static VARIABLES: &[Variable] = &[
     Variable::input(vr::BEARING1_FRICTION_TORQUE, "bearing1_friction_torque", 0.0).si("N.m").describe("Friction torque of main bearing 1 on the crank, in the direction of rotation, added to bearing_friction_torque"),
     Variable::input(vr::BEARING2_FRICTION_TORQUE, "bearing2_friction_torque", 0.0).si("N.m").describe("Friction torque of main bearing 2 on the crank, added to bearing_friction_torque"),
     Variable::input(vr::CRANKPIN_FRICTION_TORQUE, "crankpin_friction_torque", 0.0).si("N.m").describe("Friction torque of the big-end bearing on the crank pin, added to bearing_friction_torque"),
+    bearing_coefficient(0, "bearing1_stiffness_xx", "N/m"),
+    bearing_coefficient(1, "bearing1_stiffness_xy", "N/m"),
+    bearing_coefficient(2, "bearing1_stiffness_yx", "N/m"),
+    bearing_coefficient(3, "bearing1_stiffness_yy", "N/m"),
+    bearing_coefficient(4, "bearing1_damping_xx", "N.s/m"),
+    bearing_coefficient(5, "bearing1_damping_xy", "N.s/m"),
+    bearing_coefficient(6, "bearing1_damping_yx", "N.s/m"),
+    bearing_coefficient(7, "bearing1_damping_yy", "N.s/m"),
+    bearing_coefficient(8, "bearing2_stiffness_xx", "N/m"),
+    bearing_coefficient(9, "bearing2_stiffness_xy", "N/m"),
+    bearing_coefficient(10, "bearing2_stiffness_yx", "N/m"),
+    bearing_coefficient(11, "bearing2_stiffness_yy", "N/m"),
+    bearing_coefficient(12, "bearing2_damping_xx", "N.s/m"),
+    bearing_coefficient(13, "bearing2_damping_xy", "N.s/m"),
+    bearing_coefficient(14, "bearing2_damping_yx", "N.s/m"),
+    bearing_coefficient(15, "bearing2_damping_yy", "N.s/m"),
     Variable::output(vr::CRANKPIN_RELATIVE_SPEED, "crankpin_relative_speed").unit("rad/s", "rpm").depends_on(NONE).describe("Crank speed relative to the con-rod (the crank pin's journal speed in the con-rod frame)"),
 ];
 
@@ -241,6 +267,8 @@ fn feedback(v: &Values) -> Feedback {
             [v.real(vr::BEARING1_FORCE_X), v.real(vr::BEARING1_FORCE_Y)],
             [v.real(vr::BEARING2_FORCE_X), v.real(vr::BEARING2_FORCE_Y)],
         ],
+        bearing_stiffness: std::array::from_fn(|i| std::array::from_fn(|j| v.real(vr::BEARING_LINEARISATION + 8 * i as u32 + j as u32))),
+        bearing_damping: std::array::from_fn(|i| std::array::from_fn(|j| v.real(vr::BEARING_LINEARISATION + 8 * i as u32 + 4 + j as u32))),
     }
 }
 
