@@ -3,3 +3,4 @@
 //! physics free of FMI; this is the glue they have in common.)
 
 pub mod bearing;
+pub mod crank_train;

@@ -2,7 +2,8 @@
 //! builds, and its cylinder pressure meets the target it was calibrated to; the shipped pressure
 //! tables are the single-zone curves of their sets.
 
-use crank_train::{geometry, ivr, pressure, single_zone, vr, CrankTrainModel};
+use crank_train::{vr, CrankTrainModel};
+use tribodyn::fmus::crank_train::{geometry, ivr, pressure, single_zone};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use tribodyn::fmi2::{Context, Model, Values};
