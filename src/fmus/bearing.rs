@@ -2,6 +2,7 @@
 
 use crate::fmi2::{Values, Variable};
 use crate::physics::bearing::BearingFilm;
+use crate::physics::journal_orbit::{Journal, Orbit};
 use crate::physics::finite_bearing::{Cavitation, FiniteBearing, Supply, DEFAULT_N_AXIAL, DEFAULT_N_CIRCUMFERENTIAL};
 use crate::physics::lubricant::Lubricant;
 use crate::physics::short_bearing::{BearingState, ShortBearing};
@@ -26,6 +27,15 @@ pub mod vr {
     pub const MAX_FILM_STEP: u32 = 15;
     /// The next free Real value reference.
     pub const NEXT: u32 = 16;
+}
+
+/// Real value references of JournalBearingOrbit's own parameters, after the shared ones.
+pub mod orbit_vr {
+    use super::vr::NEXT;
+    pub const JOURNAL_MASS: u32 = NEXT;
+    pub const INITIAL_X: u32 = NEXT + 1;
+    pub const INITIAL_Y: u32 = NEXT + 2;
+    pub const MAX_STEP: u32 = NEXT + 3;
 }
 
 /// Integer value references of the shared parameters.
@@ -163,4 +173,19 @@ pub fn max_film_step(v: &Values) -> Result<f64, String> {
     } else {
         Err(format!("max_film_step must be positive, got {h}"))
     }
+}
+
+/// JournalBearingOrbit's own parameters, after `PARAMETERS`.
+pub const ORBIT_PARAMETERS: [Variable; 4] = [
+    Variable::parameter(orbit_vr::JOURNAL_MASS, "journal_mass", 0.0).unit("kg", "g").min(0.0).describe("Mass of the journal; 0 for the quasi-static (mobility) solution"),
+    Variable::parameter(orbit_vr::INITIAL_X, "initial_x", 0.0).unit("m", "um").describe("Journal centre x at the start"),
+    Variable::parameter(orbit_vr::INITIAL_Y, "initial_y", 0.0).unit("m", "um").describe("Journal centre y at the start"),
+    Variable::parameter(orbit_vr::MAX_STEP, "max_step", 2e-5).si("s").min(0.0).describe("Largest internal integration step of the orbit"),
+];
+
+/// The orbit integrator and the journal at rest at its initial position.
+pub fn orbit(v: &Values) -> Result<(Orbit, Journal), String> {
+    let orbit = Orbit { mass: v.real(orbit_vr::JOURNAL_MASS), clearance: v.real(vr::RADIAL_CLEARANCE), max_step: v.real(orbit_vr::MAX_STEP) };
+    orbit.validate()?;
+    Ok((orbit, Journal { position: [v.real(orbit_vr::INITIAL_X), v.real(orbit_vr::INITIAL_Y)], velocity: [0.0; 2] }))
 }

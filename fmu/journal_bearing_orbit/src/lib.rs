@@ -4,7 +4,7 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
-use tribodyn::fmus::bearing::{self, ports, write_ports, PARAMETERS};
+use tribodyn::fmus::bearing::{self, ports, write_ports, ORBIT_PARAMETERS, PARAMETERS};
 use tribodyn::physics::bearing::BearingFilm;
 use tribodyn::physics::journal_orbit::{Drive, Film, Journal, Orbit};
 use tribodyn::physics::short_bearing::{BearingState, JournalKinematics};
@@ -12,11 +12,8 @@ use tribodyn::physics::short_bearing::{BearingState, JournalKinematics};
 /// Real value references after the shared bearing parameters; the 18 bearing ports are
 /// consecutive from FORCE_X in `BearingState::PORTS` order.
 pub mod vr {
+    pub use tribodyn::fmus::bearing::orbit_vr::*;
     use tribodyn::fmus::bearing::vr::NEXT;
-    pub const JOURNAL_MASS: u32 = NEXT;
-    pub const INITIAL_X: u32 = NEXT + 1;
-    pub const INITIAL_Y: u32 = NEXT + 2;
-    pub const MAX_STEP: u32 = NEXT + 3;
     pub const LOAD_X: u32 = NEXT + 4;
     pub const LOAD_Y: u32 = NEXT + 5;
     pub const JOURNAL_SPEED: u32 = NEXT + 6;
@@ -28,11 +25,7 @@ pub mod vr {
     pub const JOURNAL_VY: u32 = FORCE_X + 21;
 }
 
-const OWN: [Variable; 8] = [
-    Variable::parameter(vr::JOURNAL_MASS, "journal_mass", 0.0).unit("kg", "g").min(0.0).describe("Mass of the journal; 0 for the quasi-static (mobility) solution"),
-    Variable::parameter(vr::INITIAL_X, "initial_x", 0.0).unit("m", "um").describe("Journal centre x at the start"),
-    Variable::parameter(vr::INITIAL_Y, "initial_y", 0.0).unit("m", "um").describe("Journal centre y at the start"),
-    Variable::parameter(vr::MAX_STEP, "max_step", 2e-5).si("s").min(0.0).describe("Largest internal integration step of the orbit"),
+const INPUTS: [Variable; 4] = [
     Variable::input(vr::LOAD_X, "load_x", 0.0).si("N").describe("Load applied to the journal (not by the film), bush frame x"),
     Variable::input(vr::LOAD_Y, "load_y", 0.0).si("N").describe("Load applied to the journal, bush frame y"),
     Variable::input(vr::JOURNAL_SPEED, "journal_speed", 188.49555921538757).unit("rad/s", "rpm").describe("Journal angular speed, positive from x to y"),
@@ -47,7 +40,7 @@ const JOURNAL: [Variable; 4] = [
 ];
 
 static VARIABLES: [Variable; 51] =
-    concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<21, 8, 29>(PARAMETERS, OWN), ports(vr::FORCE_X)), JOURNAL);
+    concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearingOrbit",
@@ -104,9 +97,7 @@ impl Model for JournalBearingOrbit {
 
     fn new(v: &Values, _context: &Context) -> Result<Self, String> {
         let mut film = bearing::film(v)?;
-        let orbit = Orbit { mass: v.real(vr::JOURNAL_MASS), clearance: v.real(bearing::vr::RADIAL_CLEARANCE), max_step: v.real(vr::MAX_STEP) };
-        orbit.validate()?;
-        let journal = Journal { position: [v.real(vr::INITIAL_X), v.real(vr::INITIAL_Y)], velocity: [0.0; 2] };
+        let (orbit, journal) = bearing::orbit(v)?;
         film.initialise(&JournalKinematics {
             x: journal.position[0],
             y: journal.position[1],
