@@ -105,6 +105,21 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         case: u8,
     },
+    /// The coupling error of the master's algorithms on an engine system, against the in-process
+    /// reference: CSV of algorithm, macro step, errors in cycle-mean friction power and minimum
+    /// films, wall time.
+    EngineStudy {
+        #[arg(long, default_value = DEFAULT_SYSTEM)]
+        system: PathBuf,
+        /// Reference step (crank-angle degrees at the initial speed); also run at half of it.
+        #[arg(long, default_value_t = 0.05)]
+        reference_step: f64,
+        /// Macro steps to study (degrees).
+        #[arg(long, value_delimiter = ',', default_value = "0.25,0.5,1,2")]
+        steps: Vec<f64>,
+        #[arg(long, value_delimiter = ',', default_value = "jacobi,gauss-seidel,iterative")]
+        algorithms: Vec<String>,
+    },
     /// Benchmarks, one JSON object per line.
     Bench {
         #[arg(long, default_value = "target/fmu")]
@@ -157,6 +172,7 @@ fn main() -> ExitCode {
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
         Command::OscillatorStudy { system, case } => oscillator_study(&system, case),
+        Command::EngineStudy { system, reference_step, steps, algorithms } => engine_study(&system, reference_step, &steps, &algorithms),
         Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot, report } => {
             let mut options = SimulateOptions { start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval };
             simulate(system, &mut options, &output, &record, plot.as_deref(), report.as_deref())
@@ -572,6 +588,56 @@ fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, rec
     }
     if let Some(why) = &run.stopped {
         return Err(format!("the run stopped early: {why} (results so far written)"));
+    }
+    Ok(())
+}
+
+/// See `Command::EngineStudy`. The reference runs first at its step and at half of it: their
+/// difference bounds the reference's own error (printed as a comment line).
+fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: &[String]) -> Result<(), String> {
+    use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
+    use tribodyn::master::{engine::Report, reference};
+    let system = tribodyn::master::system::System::read(path)?;
+    let loaded = Loaded::load(&system)?;
+    let stop = system.default_experiment.ok_or("the system has no default experiment")?.stop_time;
+    let crank = tribodyn::master::engine::crank_component(&system, &loaded).ok_or("not an engine system")?;
+    let speed = system
+        .components
+        .iter()
+        .find(|c| c.name == crank)
+        .and_then(|c| c.parameters.iter().rev().find(|(n, _)| n == "initial_speed"))
+        .and_then(|(_, v)| if let tribodyn::master::ssv::ParameterValue::Real(w) = v { Some(*w) } else { None })
+        .ok_or("the crank's initial_speed is not set by the system")?;
+    let seconds = |deg: f64| deg.to_radians() / speed;
+    let h_ref = seconds(reference_deg);
+    let every = ((seconds(0.25) / h_ref).round() as usize).max(1);
+    let fine = reference::simulate(&system, &loaded, h_ref / 2.0, stop, 2 * every)?;
+    let run = reference::simulate(&system, &loaded, h_ref, stop, every)?;
+    let reference = Report::new(&system, &loaded, &run)?;
+    let check = Report::new(&system, &loaded, &fine)?.compare(&reference)?;
+    println!("# reference: step {reference_deg} deg ({:.3e} s), {:.3} s wall; halving its step changes the total power by {:.2e}, a conjunction's by {:.2e}, a minimum film by {:.2e}",
+        h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error);
+    println!("# reference total friction power {:.4} W", reference.total_power());
+    println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf");
+    for a in algorithms {
+        for &deg in steps_deg {
+            let mut settings = Settings::for_system(&system)?;
+            settings.algorithm = Algorithm::parse(a)?;
+            settings.step = seconds(deg);
+            let run = match cosim::simulate(&system, &loaded, &settings, 0.0, stop, &[]) {
+                Ok(run) if run.stopped.is_none() => run,
+                Ok(run) => {
+                    println!("{a},{deg},{:.6e},stopped: {},,,,", settings.step, run.stopped.unwrap_or_default().replace(',', ";"));
+                    continue;
+                }
+                Err(e) => {
+                    println!("{a},{deg},{:.6e},failed: {},,,,", settings.step, e.replace(',', ";"));
+                    continue;
+                }
+            };
+            let c = Report::new(&system, &loaded, &run)?.compare(&reference)?;
+            println!("{a},{deg},{:.6e},{:.3e},{:.3e},{:.3e},{:.3},{:.3}", settings.step, c.total_power_error, c.conjunction_power_error, c.film_error, run.wall_seconds, run.real_time_factor());
+        }
     }
     Ok(())
 }

@@ -145,14 +145,33 @@ fn cycle_rows<'a>(run: &'a Run, angle: usize, k: f64) -> Vec<&'a Vec<f64>> {
     run.rows.iter().filter(|r| (r[angle] / (4.0 * PI)).floor() == k).collect()
 }
 
-/// Time-mean of a column over rows (trapezoidal in time, so an output interval may vary).
-fn time_mean(rows: &[&Vec<f64>], column: usize) -> f64 {
+/// The times at which the crank angle passes 4πk and 4π(k+1), interpolated between rows, so a
+/// cycle's means do not depend on where the recorded points fall.
+fn cycle_window(run: &Run, angle: usize, k: f64) -> Option<(f64, f64)> {
+    let crossing = |target: f64| -> Option<f64> {
+        run.rows.windows(2).find(|w| w[0][angle] < target && w[1][angle] >= target).map(|w| {
+            let s = (target - w[0][angle]) / (w[1][angle] - w[0][angle]);
+            w[0][0] + s * (w[1][0] - w[0][0])
+        })
+    };
+    let start = if k == 0.0 { run.rows.first().map(|r| r[0]) } else { crossing(4.0 * PI * k) };
+    Some((start?, crossing(4.0 * PI * (k + 1.0))?))
+}
+
+/// Time-mean of a column over [t0, t1]: the exact integral of the piecewise-linear record.
+fn window_mean(run: &Run, column: usize, (t0, t1): (f64, f64)) -> f64 {
+    let at = |w: &[Vec<f64>], t: f64| {
+        let s = (t - w[0][0]) / (w[1][0] - w[0][0]);
+        w[0][column] + s * (w[1][column] - w[0][column])
+    };
     let mut integral = 0.0;
-    for w in rows.windows(2) {
-        integral += 0.5 * (w[0][column] + w[1][column]) * (w[1][0] - w[0][0]);
+    for w in run.rows.windows(2) {
+        let (a, b) = (w[0][0].max(t0), w[1][0].min(t1));
+        if b > a {
+            integral += 0.5 * (at(w, a) + at(w, b)) * (b - a);
+        }
     }
-    let span = rows.last().map_or(0.0, |r| r[0]) - rows.first().map_or(0.0, |r| r[0]);
-    if span > 0.0 { integral / span } else { f64::NAN }
+    integral / (t1 - t0)
 }
 
 fn column(run: &Run, name: &str) -> Result<usize, String> {
@@ -169,8 +188,9 @@ impl Report {
             return Err(format!("the run covers {:.2} cycles; the report needs at least one complete cycle", last_angle / (4.0 * PI)));
         }
         let rows = cycle_rows(run, angle, last);
-        let before = if last >= 1.0 { cycle_rows(run, angle, last - 1.0) } else { Vec::new() };
-        let cycle_time = rows.last().unwrap()[0] - rows.first().unwrap()[0];
+        let window = cycle_window(run, angle, last).ok_or("the last cycle's ends are not in the record")?;
+        let before = if last >= 1.0 { cycle_window(run, angle, last - 1.0) } else { None };
+        let cycle_time = window.1 - window.0;
         let speed = column(run, &format!("{crank}.crank_speed"))?;
         let rpm = 30.0 / PI;
         let speeds: Vec<f64> = rows.iter().map(|r| r[speed] * rpm).collect();
@@ -183,7 +203,7 @@ impl Report {
         for (c, fmu) in system.components.iter().zip(&loaded.fmus) {
             let Some(kind) = Kind::of(&fmu.description.model_identifier) else { continue };
             let power = column(run, &format!("{}.power_loss", c.name))?;
-            let mean_power = time_mean(&rows, power);
+            let mean_power = window_mean(run, power, window);
             let min_films = kind
                 .films(&fmu.description)
                 .into_iter()
@@ -203,7 +223,7 @@ impl Report {
                 name: c.name.clone(),
                 kind,
                 mean_power,
-                previous_mean_power: if before.len() > 1 { time_mean(&before, power) } else { f64::NAN },
+                previous_mean_power: before.map_or(f64::NAN, |w| window_mean(run, power, w)),
                 fmep: mean_power * cycle_time / displacement,
                 min_films,
                 friction_coefficient,
@@ -214,7 +234,7 @@ impl Report {
             system: system.name.clone(),
             cycles: (last + 1.0) as usize,
             cycle_time,
-            mean_speed_rpm: time_mean(&rows, speed) * rpm,
+            mean_speed_rpm: window_mean(run, speed, window) * rpm,
             speed_fluctuation_rpm: hi - lo,
             speed_orders: amplitudes.iter().enumerate().map(|(k, &a)| ((k + 1) as f64 / 2.0, a)).collect(),
             displacement,
@@ -327,6 +347,43 @@ pub fn write(report: &Report, system: &System, loaded: &Loaded, run: &Run, out: 
     record::write_csv(&out.join(format!("{}.csv", report.system)), &columns, &run.rows)
 }
 
+/// How far one run's last-cycle figures are from a reference's (both reports of the same system).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Comparison {
+    /// |P − P_ref| / P_ref of the total cycle-mean friction power.
+    pub total_power_error: f64,
+    /// The largest of the same per conjunction.
+    pub conjunction_power_error: f64,
+    /// The largest |h_min − h_min,ref| / h_min,ref over every film output.
+    pub film_error: f64,
+}
+
+impl Report {
+    /// The total cycle-mean friction power of the conjunctions.
+    pub fn total_power(&self) -> f64 {
+        self.conjunctions.iter().map(|c| c.mean_power).sum()
+    }
+
+    pub fn compare(&self, reference: &Report) -> Result<Comparison, String> {
+        let relative = |a: f64, b: f64| (a - b).abs() / b.abs();
+        let mut conjunction_power_error = 0.0f64;
+        let mut film_error = 0.0f64;
+        for r in &reference.conjunctions {
+            let c = self
+                .conjunctions
+                .iter()
+                .find(|c| c.name == r.name)
+                .ok_or_else(|| format!("the run has no conjunction '{}' of the reference", r.name))?;
+            conjunction_power_error = conjunction_power_error.max(relative(c.mean_power, r.mean_power));
+            for (name, h_ref) in &r.min_films {
+                let (_, h) = c.min_films.iter().find(|(n, _)| n == name).ok_or_else(|| format!("'{}' has no film '{name}'", c.name))?;
+                film_error = film_error.max(relative(*h, *h_ref));
+            }
+        }
+        Ok(Comparison { total_power_error: relative(self.total_power(), reference.total_power()), conjunction_power_error, film_error })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -349,11 +406,24 @@ mod tests {
         }
     }
 
-    /// The trapezoidal time mean is exact for a linear signal on an uneven grid.
+    /// The window mean is the exact mean of the piecewise-linear record over any window, ends
+    /// between records included: here a linear signal 2 + 3t on an uneven grid, whose mean over
+    /// [a, b] is 2 + 1.5(a + b).
     #[test]
-    fn time_mean_is_exact_for_a_linear_signal() {
-        let rows: Vec<Vec<f64>> = [0.0, 0.1, 0.4, 0.5, 1.0].iter().map(|&t| vec![t, 2.0 + 3.0 * t]).collect();
-        let refs: Vec<&Vec<f64>> = rows.iter().collect();
-        assert!((time_mean(&refs, 1) - 3.5).abs() < 1e-14);
+    fn window_mean_is_exact_for_a_linear_signal() {
+        let run = Run { rows: [0.0, 0.1, 0.4, 0.5, 1.0].iter().map(|&t| vec![t, 2.0 + 3.0 * t]).collect(), ..Default::default() };
+        for (a, b) in [(0.0, 1.0), (0.05, 0.93), (0.42, 0.47)] {
+            assert!((window_mean(&run, 1, (a, b)) - (2.0 + 1.5 * (a + b))).abs() < 1e-14);
+        }
+    }
+
+    /// The cycle window's ends are where the crank angle passes 4πk, interpolated: for an angle
+    /// growing at 10 rad/s sampled every 0.3 s, cycle 1 spans [4π/10, 8π/10] s.
+    #[test]
+    fn the_cycle_window_is_interpolated() {
+        let run = Run { rows: (0..40).map(|i| vec![0.3 * i as f64, 3.0 * i as f64]).collect(), ..Default::default() };
+        let (t0, t1) = cycle_window(&run, 1, 1.0).unwrap();
+        assert!((t0 - 0.4 * PI).abs() < 1e-12 && (t1 - 0.8 * PI).abs() < 1e-12, "{t0} {t1}");
+        assert!(cycle_window(&run, 1, 9.0).is_none());
     }
 }

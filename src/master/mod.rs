@@ -6,6 +6,7 @@ pub mod engine;
 pub mod import;
 pub mod plot;
 pub mod record;
+pub mod reference;
 pub mod ssp;
 pub mod ssv;
 pub mod system;

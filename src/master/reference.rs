@@ -1,0 +1,245 @@
+//! The in-process engine reference: the physics of an engine system's FMUs coupled directly,
+//! without FMI, at a small step, to measure the coupling error of the master's algorithms.
+//!
+//! The system's components and parameter sets are read as the master reads them; each
+//! conjunction is rebuilt from the same parameter rows its FMU declares (src/fmus) and the
+//! wiring is the engine bus of DESIGN.md, found from the connections: the JournalBearings
+//! whose forces feed `bearing1_force_*` and `bearing2_force_*` are the mains, a
+//! JournalBearingOrbit loaded by `crankpin_load_rod_*` is the big end.
+//!
+//! Coupling, over each step h of the reference:
+//! - the crank train and its floating crankshaft advance in one Runge–Kutta integration with
+//!   the main-bearing films evaluated at the start of the step and continued through it by
+//!   their own linearisation, F = F₀ − K Δr − C Δv (exact to O(h²) per step, so the stiff
+//!   journal–film loop is integrated as one system);
+//! - every friction torque the crank sees is the film's at the start of the step;
+//! - the big-end orbit then advances over the same step under the crank-pin load at its end.
+//!
+//! Every exchange is thus made at each step of h, and the result converges to the monolithic
+//! solution at first order in h; the study checks that halving h changes the figures it compares
+//! by far less than the coupling errors it measures.
+
+use super::cosim::{Loaded, Run};
+use super::ssv::ParameterValue;
+use super::system::System;
+use crate::fmi2::{Context, Values, Variable};
+use crate::fmus::{bearing, crank_train};
+use crate::physics::bearing::BearingFilm;
+use crate::physics::crank_train::{CrankState, CrankTrain, Feedback};
+use crate::physics::journal_orbit::{Drive, Journal, Orbit};
+use crate::physics::short_bearing::{BearingState, JournalKinematics};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Parameter values of a component's rows, as a master's fmi2SetXXX before initialization would
+/// leave them; a name the rows do not have is an error.
+fn values(rows: &[Variable], component: &str, parameters: &[(String, ParameterValue)]) -> Result<Values, String> {
+    let mut v = Values::from_table(rows);
+    for (name, value) in parameters {
+        let row = rows
+            .iter()
+            .find(|r| r.name == name.as_str())
+            .ok_or_else(|| format!("reference: component '{component}' has no parameter '{name}' in its rows"))?;
+        let i = row.vr as usize;
+        use crate::fmi2::variables::VarType;
+        match (value, row.var_type) {
+            (ParameterValue::Real(x), VarType::Real) => v.reals[i] = *x,
+            (ParameterValue::Integer(x), VarType::Integer) => v.integers[i] = *x,
+            (ParameterValue::Integer(x), VarType::Real) => v.reals[i] = *x as f64,
+            (ParameterValue::String(x), VarType::String) => v.strings[i] = x.clone(),
+            (value, t) => return Err(format!("reference: '{component}.{name}' is a {t:?}, the system gives {value:?}")),
+        }
+    }
+    Ok(v)
+}
+
+struct MainBearing {
+    name: String,
+    film: BearingFilm,
+}
+
+struct BigEnd {
+    name: String,
+    film: BearingFilm,
+    orbit: Orbit,
+    journal: Journal,
+    state: BearingState,
+}
+
+/// An engine system rebuilt in-process.
+pub struct Engine {
+    crank_name: String,
+    train: CrankTrain,
+    crank: CrankState,
+    mains: [MainBearing; 2],
+    big_end: Option<BigEnd>,
+}
+
+fn bearing_rows() -> Vec<Variable> {
+    bearing::PARAMETERS.iter().chain(bearing::ORBIT_PARAMETERS.iter()).copied().collect()
+}
+
+impl Engine {
+    pub fn new(system: &System, loaded: &Loaded) -> Result<Engine, String> {
+        let kind = |name: &str| -> Option<&str> {
+            let i = system.components.iter().position(|c| c.name == name)?;
+            Some(loaded.fmus[i].description.model_identifier.as_str())
+        };
+        let crank = system
+            .components
+            .iter()
+            .find(|c| kind(&c.name) == Some("CrankTrain"))
+            .ok_or("reference: the system has no CrankTrain component")?;
+        let feeding = |connector: &str| -> Option<&str> {
+            system
+                .connections
+                .iter()
+                .find(|k| k.to_component == crank.name && k.to_connector == connector)
+                .map(|k| k.from_component.as_str())
+        };
+        // The crank's resources (a pressure table) come from its FMU's unpacked directory.
+        let i = system.components.iter().position(|c| c.name == crank.name).expect("found above");
+        let resources: PathBuf = loaded.fmus[i].directory.join("resources");
+        let cv = values(&crank_train::PARAMETERS, &crank.name, &crank.parameters)?;
+        let (train, state) = crank_train::crank_train(&cv, &Context { resources: Some(&resources) })?;
+        if !train.crankshaft.floating {
+            return Err("reference: the crank train's mains are not floating (floating_mains = 0)".into());
+        }
+        let rows = bearing_rows();
+        let main = |n: usize| -> Result<MainBearing, String> {
+            let name = feeding(&format!("bearing{n}_force_x")).ok_or_else(|| format!("reference: nothing feeds {}.bearing{n}_force_x", crank.name))?;
+            if kind(name) != Some("JournalBearing") {
+                return Err(format!("reference: '{name}' feeding bearing {n} is not a JournalBearing"));
+            }
+            let c = system.components.iter().find(|c| c.name == name).expect("a component");
+            let v = values(&rows[..bearing::PARAMETERS.len()], name, &c.parameters)?;
+            Ok(MainBearing { name: name.to_string(), film: bearing::film(&v)? })
+        };
+        let mains = [main(1)?, main(2)?];
+        let big_end = match system.connections.iter().find(|k| k.from_component == crank.name && k.from_connector == "crankpin_load_rod_x") {
+            None => None,
+            Some(k) => {
+                let name = k.to_component.clone();
+                if kind(&name) != Some("JournalBearingOrbit") {
+                    return Err(format!("reference: '{name}' on the crank-pin load is not a JournalBearingOrbit"));
+                }
+                let c = system.components.iter().find(|c| c.name == name).expect("a component");
+                let v = values(&rows, &name, &c.parameters)?;
+                let mut film = bearing::film(&v)?;
+                let (orbit, journal) = bearing::orbit(&v)?;
+                let kin = JournalKinematics { x: journal.position[0], y: journal.position[1], vx: 0.0, vy: 0.0, journal_speed: state.speed, bush_speed: 0.0 };
+                film.initialise(&kin)?;
+                Some(BigEnd { name, film, orbit, journal, state: BearingState::default() })
+            }
+        };
+        let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end };
+        engine.balance_big_end()?;
+        Ok(engine)
+    }
+
+    /// The big end's film state at the present crank state (its velocity balancing the load).
+    fn balance_big_end(&mut self) -> Result<(), String> {
+        let o = self.train.outputs(&self.crank, &Feedback::default());
+        if let Some(b) = &mut self.big_end {
+            let drive = Drive { load: o.crankpin_load_rod, journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
+            let (journal, s) = b.orbit.balancing_velocity(&mut b.film, &b.journal, &drive, b.orbit.max_step)?;
+            b.journal.velocity = journal.velocity;
+            b.state = s;
+        }
+        Ok(())
+    }
+
+    /// The films of the mains at the present crank state, and the feedback they and the big end give.
+    fn feedback(&mut self) -> Result<([BearingState; 2], Feedback), String> {
+        let o = self.train.outputs(&self.crank, &Feedback::default());
+        let mut states = [BearingState::default(); 2];
+        let mut f = Feedback::default();
+        for (i, m) in self.mains.iter_mut().enumerate() {
+            let [x, y] = o.journal[i];
+            let [vx, vy] = o.journal_velocity[i];
+            let s = m.film.evaluate(&JournalKinematics { x, y, vx, vy, journal_speed: o.crank_speed, bush_speed: 0.0 })?;
+            f.bearing_force[i] = [s.force_x, s.force_y];
+            f.bearing_stiffness[i] = [s.stiffness[0][0], s.stiffness[0][1], s.stiffness[1][0], s.stiffness[1][1]];
+            f.bearing_damping[i] = [s.damping[0][0], s.damping[0][1], s.damping[1][0], s.damping[1][1]];
+            f.bearing_friction_torque += s.friction_torque;
+            states[i] = s;
+        }
+        if let Some(b) = &self.big_end {
+            f.bearing_friction_torque += b.state.friction_torque;
+        }
+        Ok((states, f))
+    }
+
+    /// The recorded columns (named as the co-simulation records them).
+    fn columns(&self) -> Vec<String> {
+        let c = &self.crank_name;
+        let mut out: Vec<String> = ["time"].iter().map(|s| s.to_string()).collect();
+        for n in ["crank_angle", "cycle_angle", "crank_speed", "piston_position", "piston_velocity", "cylinder_pressure", "journal1_x", "journal1_y", "journal2_x", "journal2_y"] {
+            out.push(format!("{c}.{n}"));
+        }
+        let bearing = ["power_loss", "min_film_thickness", "friction_coefficient", "friction_torque", "eccentricity_ratio"];
+        for m in &self.mains {
+            out.extend(bearing.iter().map(|n| format!("{}.{n}", m.name)));
+        }
+        if let Some(b) = &self.big_end {
+            out.extend(bearing.iter().map(|n| format!("{}.{n}", b.name)));
+            out.push(format!("{}.journal_x", b.name));
+            out.push(format!("{}.journal_y", b.name));
+        }
+        out
+    }
+
+    fn row(&self, t: f64, mains: &[BearingState; 2], f: &Feedback) -> Vec<f64> {
+        let o = self.train.outputs(&self.crank, f);
+        let mut row = vec![t, o.crank_angle, o.cycle_angle, o.crank_speed, o.piston_position, o.piston_velocity, o.cylinder_pressure];
+        row.extend([o.journal[0][0], o.journal[0][1], o.journal[1][0], o.journal[1][1]]);
+        let bearing = |s: &BearingState| [s.power_loss, s.min_film_thickness, s.friction_coefficient, s.friction_torque, s.eccentricity_ratio];
+        for s in mains {
+            row.extend(bearing(s));
+        }
+        if let Some(b) = &self.big_end {
+            row.extend(bearing(&b.state));
+            row.extend(b.journal.position);
+        }
+        row
+    }
+
+    /// One step of h as the module documentation describes.
+    fn step(&mut self, h: f64) -> Result<(), String> {
+        let (_, f) = self.feedback()?;
+        self.train.advance(&mut self.crank, &f, h);
+        if let Some(b) = &mut self.big_end {
+            let o = self.train.outputs(&self.crank, &f);
+            let drive = Drive { load: o.crankpin_load_rod, journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
+            b.state = b.orbit.advance(&mut b.film, &mut b.journal, &drive, h)?;
+        }
+        if !self.crank.speed.is_finite() {
+            return Err("reference: the crank train diverged".into());
+        }
+        Ok(())
+    }
+}
+
+/// Runs the reference from 0 to `stop` at step `h`, recording every `every`-th step (and the
+/// last), as a `Run` with the co-simulation's column names, so the engine report reads it alike.
+pub fn simulate(system: &System, loaded: &Loaded, h: f64, stop: f64, every: usize) -> Result<Run, String> {
+    if !(h.is_finite() && h > 0.0 && stop > 0.0) {
+        return Err(format!("reference: step {h} and stop time {stop} must be positive"));
+    }
+    let start = Instant::now();
+    let mut engine = Engine::new(system, loaded)?;
+    let steps = (stop / h).round() as usize;
+    let mut run = Run { columns: engine.columns(), ..Default::default() };
+    for n in 0..=steps {
+        let (mains, f) = engine.feedback()?;
+        if n % every.max(1) == 0 || n == steps {
+            run.rows.push(engine.row(n as f64 * h, &mains, &f));
+        }
+        if n < steps {
+            engine.step(h)?;
+        }
+    }
+    run.macro_steps = steps;
+    run.wall_seconds = start.elapsed().as_secs_f64();
+    Ok(run)
+}
