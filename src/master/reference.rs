@@ -132,6 +132,13 @@ impl Engine {
                 Some(BigEnd { name, film, orbit, journal, state: BearingState::default() })
             }
         };
+        // Every component must be one the reference rebuilds, or the two would not be the same system.
+        for c in &system.components {
+            let known = c.name == crank.name || mains.iter().any(|m| m.name == c.name) || big_end.as_ref().is_some_and(|b| b.name == c.name);
+            if !known {
+                return Err(format!("reference: component '{}' ({}) is not one the reference rebuilds (a crank train, its two mains and a big end)", c.name, kind(&c.name).unwrap_or("?")));
+            }
+        }
         let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end };
         engine.balance_big_end()?;
         Ok(engine)

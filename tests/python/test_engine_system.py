@@ -67,15 +67,27 @@ def test_the_report_writes_every_plot_and_the_summary(default_run):
     assert (report / "ricardo_e6.csv").is_file()
 
 
+def exact_cycle_mean(data, name, k):
+    """Mean of the piecewise-linear record over the exact cycle k: from the time the crank angle
+    passes 4πk to the time it passes 4π(k + 1), both interpolated."""
+    angle, t, y = data["crank.crank_angle"], data["time"], data[name]
+    t0, t1 = np.interp([4 * math.pi * k, 4 * math.pi * (k + 1)], angle, t)
+    inside = (t > t0) & (t < t1)
+    tt = np.concatenate([[t0], t[inside], [t1]])
+    yy = np.interp(tt, t, y)
+    return np.trapezoid(yy, tt) / (t1 - t0)
+
+
 def test_the_summary_agrees_with_the_recorded_power(default_run):
     """The report's mean power per conjunction is the time mean of its power_loss over the last
-    complete cycle; recomputed here from the CSV to 1e-9 (the same trapezoidal rule)."""
+    complete cycle, between the interpolated instants the crank passes 4πk and 4π(k + 1);
+    recomputed here from the CSV, to the summary's two decimals."""
     _, stdout, data = default_run
-    [mask] = last_cycles(data, 1)
+    k = np.floor(data["crank.crank_angle"][-1] / (4 * math.pi)) - 1
     for c in ["main1", "main2", "big_end"]:
         line = re.search(rf"^\s+{c}\s+([\d.]+)\s", stdout, re.M)
         assert line, stdout
-        assert float(line.group(1)) == pytest.approx(cycle_mean(data, f"{c}.power_loss", mask), rel=1e-4)
+        assert float(line.group(1)) == pytest.approx(exact_cycle_mean(data, f"{c}.power_loss", k), abs=0.0051)
 
 
 def test_the_state_is_periodic_after_four_cycles(default_run):
@@ -128,6 +140,30 @@ def test_the_engine_crank_set_is_the_engine_set_with_floating_mains():
     system = parameters(SYSTEMS / "ricardo_e6_crank.ssv")
     assert system.pop("floating_mains") == (f"{SSV}Integer", "1")
     assert system == engine
+
+
+def test_the_committed_systems_are_what_the_generator_writes(tmp_path):
+    """fmu/systems/<engine>.ssd and <engine>_crank.ssv are written by scripts/make-engine-systems;
+    the committed ones must be its current output (run it after changing an engine's sets)."""
+    subprocess.run([str(REPO / "scripts" / "make-engine-systems"), str(tmp_path)], check=True)
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert len(written) == 10, written
+    for name in written:
+        assert (tmp_path / name).read_text() == (SYSTEMS / name).read_text(), f"{name} is stale: run scripts/make-engine-systems"
+
+
+@pytest.mark.parametrize("engine", ["honda_crf450r_4250", "honda_crf450r_6250", "liner_vibration_gasoline", "research_diesel"])
+def test_every_bundled_engine_runs_to_a_periodic_state(engine, tmp_path):
+    """Each bundled engine system runs its default experiment (four cycles) and ends periodic:
+    every conjunction's mean power changes by under 1 % over the last cycle (these run at
+    prescribed speed, so the change is the bearings' start-up transient: measured ≤ 2e-8)."""
+    out = tmp_path / "run.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(SYSTEMS / f"{engine}.ssd"), "--output", str(out),
+                           "--report", str(tmp_path / "report")], cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    changes = re.findall(r"^\s+(?:main1|main2|big_end)\s+[\d.]+\s+[\d.]+\s+[\d.]+%\s+(\S+)", proc.stdout, re.M)
+    assert len(changes) == 3, proc.stdout
+    assert all(abs(float(c)) < 0.01 for c in changes), proc.stdout
 
 
 STEP = 2e-5  # exact on libcosim's nanosecond grid
