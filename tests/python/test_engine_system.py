@@ -217,3 +217,26 @@ def test_libcosim_runs_the_same_system_and_matches_the_master(system_dir, tmp_pa
     assert got["crank.journal1_x"] != 0.0, "the crankshaft did not float: the parameter set was not applied"
     for s in SIGNALS:
         assert master[s][-1] == pytest.approx(got[s], rel=1e-9, abs=1e-18), s
+
+
+def test_crf450r_system_conrod_vertical_and_side_load_after_the_pressure_peak(tmp_path):
+    """On the CRF450R system (4250 rpm): the con-rod is vertical where the crank pin is above the
+    small end, sin θ = crank_offset / crank_radius = 7.5/31, θ = 14.0° (the paper: ≈ 15°), found by
+    interpolating the recorded con-rod angle to 0.1°; and the peak side load of the power stroke
+    comes after the peak cylinder pressure (the paper's observation)."""
+    out = tmp_path / "crf.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(SYSTEMS / "honda_crf450r_4250.ssd"), "--output", str(out)],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    data = read_csv(out)
+    [mask] = last_cycles(data, 1)
+    theta = np.degrees(data["crank.cycle_angle"][mask])
+    beta = data["crank.conrod_angle"][mask]
+    power = (theta > 0) & (theta < 90)
+    i = np.flatnonzero(power[:-1] & (np.sign(beta[:-1]) != np.sign(beta[1:])))[0]
+    crossing = theta[i] - beta[i] * (theta[i + 1] - theta[i]) / (beta[i + 1] - beta[i])
+    assert abs(crossing - math.degrees(math.asin(7.5 / 31))) < 0.1, f"con-rod vertical at {crossing:.3f}°"
+    stroke = theta < 180
+    peak_pressure = theta[stroke][np.argmax(data["crank.cylinder_pressure"][mask][stroke])]
+    peak_side = theta[stroke][np.argmax(np.abs(data["crank.side_force"][mask][stroke]))]
+    assert peak_side > peak_pressure, f"side load peak {peak_side}° before the pressure peak {peak_pressure}°"
