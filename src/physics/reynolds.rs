@@ -2417,6 +2417,7 @@ mod tests {
                 let w = load / lz * h0 / (MU * u * r);
                 errs.push(rel(w, w_exact));
             }
+            eprintln!("parabolic slider R/h0 {:.0}, inlet {x_in} b: relative load errors {errs:?}", r / h0);
             let coarse = errs[0].max(errs[1]);
             let fine = errs[3].max(errs[4]);
             assert!(
@@ -2463,6 +2464,7 @@ mod tests {
                 let out = f.x_lower + f.x_upper + f.z_lower + f.z_upper;
                 assert!(rel(out, v * a * b) < 1e-10, "{out}");
             }
+            eprintln!("squeeze plate b/a {aspect}: relative load errors {errs:?}");
             assert!(
                 errs[0] < 1e-3 && errs[0] / errs[1] > 3.5,
                 "b/a {aspect}: {errs:?}"

@@ -34,17 +34,17 @@
 //! # Average Reynolds equation (Patir & Cheng 1978, 1979)
 //!
 //! ```text
-//!   ∇·(φ h³/(12µ*) ∇p) = (U/2) ∂(ρ̂ h̄_T)/∂x + (U/2) σ (V_rp − V_rl) ∂(ρ̂ Φ_s)/∂x + ρ̂ ∂h̄_T/∂t,  (PC-1)
+//!   ∇·(ρ̂ φ h³/(12µ) ∇p) = (U/2) ∂(ρ̂ h̄_T)/∂x + (U/2) σ (V_rp − V_rl) ∂(ρ̂ Φ_s)/∂x + ρ̂ ∂h̄_T/∂t,  (PC-1)
 //! ```
 //!
 //! φ = φ_x(h/σ) (isotropic roughness, so φ_z = φ_x), h̄_T the mean local gap, Φ_s the shear-flow
 //! factor of one rough surface and V_rp = σ_p²/σ² the piston's share of the composite roughness
 //! (V_rl = 1 − V_rp the liner's; piston surface moving at U₁ = 0, liner at U₂ = −V in this frame).
-//! ρ̂ = ρ/ρ₀ is the Dowson–Higginson density ratio and µ* = µ/ρ̂: a compressible film is the
-//! kernel's equation with these per-node fields, at a density frozen within one linear solve.
-//! The kernel takes h for the conductance, h̄_T − h + σ(V_rp − V_rl)Φ_s (times ρ̂) as the
-//! shear-flow thickness of its Couette term, and ρ̂ (dh̄_T/dh) ∂h/∂t = ρ̂ Φ(h/σ) ∂h/∂t as the
-//! squeeze field (Φ the normal distribution function). Cavitation: Swift–Stieber
+//! ρ̂ = ρ/ρ₀ is the Dowson–Higginson density ratio. The pressure term is written in the reduced
+//! pressure q (below), so the kernel solves for q with the viscosity µ_T S(γ̇); it takes h for the
+//! conductance, ρ̂ (h̄_T + σ(V_rp − V_rl)Φ_s) − h as the shear-flow thickness of its Couette
+//! term, and ρ̂ (dh̄_T/dh) ∂h/∂t = ρ̂ Φ(h/σ) ∂h/∂t as the squeeze field (Φ the normal
+//! distribution function), ρ̂ at the pressure of the previous fixed-point iterate. Cavitation: Swift–Stieber
 //! (complementarity, the default) or the mass-conserving JFO model, both from the kernel; the
 //! mass-conserving film is solved at its steady state with the current squeeze (no film history
 //! is carried between steps). Both skirt edges and both arc edges are at ambient (crankcase)
