@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{a21089a9-747b-b5ba-fd05-acd433bcfe0d}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{13c6d8f0-1ae9-ab32-4564-167dc9718757}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonSkirt" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -254,12 +254,12 @@
       <Real unit="1" min="0.0" max="0.5" start="0.33"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="relaxation" valueReference="44" description="Under-relaxation of the deflection in the film&apos;s fixed-point iteration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.7"/>
+    <ScalarVariable name="relaxation" valueReference="44" description="Damping of the film&apos;s fixed-point (Anderson) iteration of the deflection" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
     <!-- Index 46 -->
     <ScalarVariable name="film_tolerance" valueReference="45" description="Convergence of the film&apos;s fixed-point iteration (deflection / sigma, peak pressure relative)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1e-6"/>
+      <Real unit="1" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 47 -->
     <ScalarVariable name="min_film_gap" valueReference="46" description="Floor of the gap in the Reynolds equation where the asperities carry the load" causality="parameter" variability="fixed" initial="exact">

@@ -91,6 +91,10 @@ enum Command {
         /// PNG plot of the recorded variables.
         #[arg(long)]
         plot: Option<PathBuf>,
+        /// Engine systems: write the last cycle's plots, summary and CSV into this directory
+        /// (default for the bundled engine: results/<system name>).
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// The two-mass oscillator benchmark: maximum position error against the exact solution for
     /// every algorithm, extrapolation order and macro step, as CSV.
@@ -100,6 +104,21 @@ enum Command {
         /// Benchmark case: 1 undamped, 2 damped (0.01 N·s/m everywhere).
         #[arg(long, default_value_t = 1)]
         case: u8,
+    },
+    /// The coupling error of the master's algorithms on an engine system, against the in-process
+    /// reference: CSV of algorithm, macro step, errors in cycle-mean friction power and minimum
+    /// films, wall time.
+    EngineStudy {
+        #[arg(long, default_value = DEFAULT_SYSTEM)]
+        system: PathBuf,
+        /// Reference step (crank-angle degrees at the initial speed); also run at half of it.
+        #[arg(long, default_value_t = 0.05)]
+        reference_step: f64,
+        /// Macro steps to study (degrees).
+        #[arg(long, value_delimiter = ',', default_value = "0.25,0.5,1,2")]
+        steps: Vec<f64>,
+        #[arg(long, value_delimiter = ',', default_value = "jacobi,gauss-seidel,iterative")]
+        algorithms: Vec<String>,
     },
     /// Benchmarks, one JSON object per line.
     Bench {
@@ -153,9 +172,10 @@ fn main() -> ExitCode {
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
         Command::OscillatorStudy { system, case } => oscillator_study(&system, case),
-        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot } => {
+        Command::EngineStudy { system, reference_step, steps, algorithms } => engine_study(&system, reference_step, &steps, &algorithms),
+        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot, report } => {
             let mut options = SimulateOptions { start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval };
-            simulate(system, &mut options, &output, &record, plot.as_deref())
+            simulate(system, &mut options, &output, &record, plot.as_deref(), report.as_deref())
         }
     };
     match result {
@@ -494,11 +514,15 @@ struct SimulateOptions {
     output_interval: Option<f64>,
 }
 
-fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>) -> Result<(), String> {
+/// The bundled default engine system, run when `simulate` is given none.
+const DEFAULT_SYSTEM: &str = "fmu/systems/ricardo_e6.ssd";
+
+fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>, report_dir: Option<&Path>) -> Result<(), String> {
     let SimulateOptions { start_time, stop_time, step, ref algorithm, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
     let algorithm = algorithm.clone();
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
-    let path = system.unwrap_or_else(|| PathBuf::from("fmu/systems/oscillator/oscillator.ssd"));
+    let bundled = system.is_none();
+    let path = system.unwrap_or_else(|| PathBuf::from(DEFAULT_SYSTEM));
     let system = tribodyn::master::system::System::read(&path)?;
     let mut settings = Settings::for_system(&system)?;
     if let Some(h) = step {
@@ -554,8 +578,66 @@ fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, rec
         println!("  algebraic loop, solved at every communication point: {}", cycle.join(", "));
     }
     println!("  wrote {}", output.display());
+    let report_dir = report_dir.map(Path::to_path_buf).or_else(|| bundled.then(|| PathBuf::from("results").join(&system.name)));
+    if let Some(dir) = report_dir {
+        use tribodyn::master::engine;
+        let report = engine::Report::new(&system, &loaded, &run)?;
+        engine::write(&report, &system, &loaded, &run, &dir)?;
+        print!("{}", report.summary());
+        println!("  wrote the last cycle's plots, summary.txt and {}.csv in {}", system.name, dir.display());
+    }
     if let Some(why) = &run.stopped {
         return Err(format!("the run stopped early: {why} (results so far written)"));
+    }
+    Ok(())
+}
+
+/// See `Command::EngineStudy`. The reference runs first at its step and at half of it: their
+/// difference bounds the reference's own error (printed as a comment line).
+fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: &[String]) -> Result<(), String> {
+    use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
+    use tribodyn::master::{engine::Report, reference};
+    let system = tribodyn::master::system::System::read(path)?;
+    let loaded = Loaded::load(&system)?;
+    let stop = system.default_experiment.ok_or("the system has no default experiment")?.stop_time;
+    let crank = tribodyn::master::engine::crank_component(&system, &loaded).ok_or("not an engine system")?;
+    let speed = system
+        .components
+        .iter()
+        .find(|c| c.name == crank)
+        .and_then(|c| c.parameters.iter().rev().find(|(n, _)| n == "initial_speed"))
+        .and_then(|(_, v)| if let tribodyn::master::ssv::ParameterValue::Real(w) = v { Some(*w) } else { None })
+        .ok_or("the crank's initial_speed is not set by the system")?;
+    let seconds = |deg: f64| deg.to_radians() / speed;
+    let h_ref = seconds(reference_deg);
+    let every = ((seconds(0.25) / h_ref).round() as usize).max(1);
+    let fine = reference::simulate(&system, &loaded, h_ref / 2.0, stop, 2 * every)?;
+    let run = reference::simulate(&system, &loaded, h_ref, stop, every)?;
+    let reference = Report::new(&system, &loaded, &run)?;
+    let check = Report::new(&system, &loaded, &fine)?.compare(&reference)?;
+    println!("# reference: step {reference_deg} deg ({:.3e} s), {:.3} s wall; halving its step changes the total power by {:.2e}, a conjunction's by {:.2e}, a minimum film by {:.2e}",
+        h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error);
+    println!("# reference total friction power {:.4} W", reference.total_power());
+    println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf");
+    for a in algorithms {
+        for &deg in steps_deg {
+            let mut settings = Settings::for_system(&system)?;
+            settings.algorithm = Algorithm::parse(a)?;
+            settings.step = seconds(deg);
+            let run = match cosim::simulate(&system, &loaded, &settings, 0.0, stop, &[]) {
+                Ok(run) if run.stopped.is_none() => run,
+                Ok(run) => {
+                    println!("{a},{deg},{:.6e},stopped: {},,,,", settings.step, run.stopped.unwrap_or_default().replace(',', ";"));
+                    continue;
+                }
+                Err(e) => {
+                    println!("{a},{deg},{:.6e},failed: {},,,,", settings.step, e.replace(',', ";"));
+                    continue;
+                }
+            };
+            let c = Report::new(&system, &loaded, &run)?.compare(&reference)?;
+            println!("{a},{deg},{:.6e},{:.3e},{:.3e},{:.3e},{:.3},{:.3}", settings.step, c.total_power_error, c.conjunction_power_error, c.film_error, run.wall_seconds, run.real_time_factor());
+        }
     }
     Ok(())
 }
@@ -713,8 +795,85 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         cycles.push(start.elapsed().as_secs_f64());
     }
     json_line("skirt_cycle_s", median(cycles), "s");
+
+    // Piston-skirt film (skirt_film.rs), Honda CRF450R skirt at its defaults (27 × 47 nodes per
+    // panel, liner 110 °C, SAE 20W50), the skirt drifting and tilting slowly towards thrust while
+    // sliding at 8 m/s. skirt_solve_us: one Swift–Stieber solve of the thrust panel's Reynolds
+    // equation on the 27 × 47 grid, as SkirtFilm solves it: the half panel from the arc edge to
+    // the symmetry line on its axis (27 × 24 nodes), the kernel warm-started as along a run;
+    // skirt_loads_us: one SkirtFilm::loads (both panels, reduced pressure, density iteration,
+    // asperities, friction, damping).
+    {
+        use std::f64::consts::PI;
+        use tribodyn::physics::reynolds::{Boundary, Grid, Reynolds, XBoundary};
+        use tribodyn::physics::skirt::{SkirtFilmModel, SkirtOperating, SkirtPosition};
+        use tribodyn::physics::skirt_film::{SkirtFilm, SkirtParameters};
+        let par = SkirtParameters::default();
+        let (ni, nj) = (par.nodes_axial, par.nodes_circumferential);
+        let grid = Grid {
+            nx: ni - 1, nz: (nj - 1) / 2, lx: par.skirt_length, lz: 0.5 * par.skirt_arc_length,
+            x_boundary: XBoundary::Open { lower: Boundary::AMBIENT, upper: Boundary::AMBIENT },
+            z_lower: Boundary::AMBIENT, z_upper: Boundary::Symmetry,
+        };
+        let mut k = Reynolds::new(grid, 0.01)?;
+        k.set_speed(-8.0)?;
+        let n = k.len();
+        let (mut base, mut cos, mut frac) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        for i in 0..ni {
+            for j in 0..k.grid().nodes_z() {
+                let q = k.index(i, j);
+                let psi = (k.node_z(j) - 0.5 * par.skirt_arc_length) / par.bore_radius;
+                base[q] = par.centred_gap(par.skirt_length - k.node_x(i), psi);
+                cos[q] = psi.cos();
+                frac[q] = k.node_x(i) / par.skirt_length;
+            }
+        }
+        let (mut h, zero) = (vec![0.0; n], vec![0.0; n]);
+        let wobble = |i: usize| 6e-6 + 2e-6 * (i as f64 * 2.0 * PI / 500.0).sin();
+        let solve = time_us(9, 500, |i| {
+            let (e_t, e_b) = (wobble(i), 0.5 * wobble(i + 125));
+            for q in 0..n {
+                h[q] = base[q] - (e_b + (e_t - e_b) * frac[q]) * cos[q];
+            }
+            k.set_film(&h, None, &zero)?;
+            k.solve_reynolds()?;
+            sink += k.max_pressure();
+            Ok(())
+        })?;
+        json_line("skirt_solve_us", solve, "us");
+        let mut film = SkirtFilm::new(par)?;
+        let op = SkirtOperating { sliding_speed: 8.0, liner_temperature: 383.15, cylinder_pressure: 0.0 };
+        let loads = time_us(9, 100, |i| {
+            let x = SkirtPosition { e_top: wobble(i), e_bottom: 0.5 * wobble(i + 125), v_top: 1e-3, v_bottom: -5e-4 };
+            sink += film.loads(&x, &op)?.force;
+            Ok(())
+        })?;
+        json_line("skirt_loads_us", loads, "us");
+    }
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }
+    bench_engine()
+}
+
+/// The bundled default engine system, its default experiment and master settings (one thread:
+/// Gauss–Seidel), five times: the median wall time per cycle and per simulated second.
+fn bench_engine() -> Result<(), String> {
+    use tribodyn::master::cosim::{self, Loaded, Settings};
+    let system = tribodyn::master::system::System::read(Path::new(DEFAULT_SYSTEM))?;
+    let settings = Settings::for_system(&system)?;
+    let stop = system.default_experiment.ok_or("the default system has no default experiment")?.stop_time;
+    let loaded = Loaded::load(&system)?;
+    let mut per_cycle = Vec::new();
+    let mut rtf = Vec::new();
+    for _ in 0..5 {
+        let run = cosim::simulate(&system, &loaded, &settings, 0.0, stop, &[])?;
+        let report = tribodyn::master::engine::Report::new(&system, &loaded, &run)?;
+        let cycles = stop / report.cycle_time;
+        per_cycle.push(run.wall_seconds / cycles);
+        rtf.push(run.real_time_factor());
+    }
+    json_line("engine_cycle_wall_s", median(per_cycle), "s");
+    json_line("engine_cycle_rtf", median(rtf), "1");
     Ok(())
 }

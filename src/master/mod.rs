@@ -2,9 +2,11 @@
 
 pub mod conformance;
 pub mod cosim;
+pub mod engine;
 pub mod import;
 pub mod plot;
 pub mod record;
+pub mod reference;
 pub mod ssp;
 pub mod ssv;
 pub mod system;

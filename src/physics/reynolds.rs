@@ -1042,7 +1042,8 @@ impl Reynolds {
         }
     }
 
-    /// Orders the nodes with `unknown[k]` column by column; returns (count,
+    /// Orders the nodes with `unknown[k]` column by column (an open film row
+    /// by row where that gives the narrower band); returns (count,
     /// half-bandwidth).
     fn order_unknowns(&mut self, unknown: &[bool]) -> (usize, usize) {
         let (nxn, nzn) = (self.nxn, self.nzn);
@@ -1071,12 +1072,32 @@ impl Reynolds {
         }
         self.order.clear();
         self.idx.iter_mut().for_each(|v| *v = NONE);
-        for &i in &self.cols {
+        // An open film may be ordered row by row instead: the half-bandwidth is about the
+        // most unknowns on one line of the ordering, so take the direction with fewer
+        // (e.g. a pressurised patch shorter along x than across).
+        let by_rows = self.grid.x_boundary != XBoundary::Periodic && {
+            let per_col = (0..nxn).map(|i| (0..nzn).filter(|&j| unknown[i * nzn + j]).count()).max().unwrap_or(0);
+            let per_row = (0..nzn).map(|j| (0..nxn).filter(|&i| unknown[i * nzn + j]).count()).max().unwrap_or(0);
+            per_row < per_col
+        };
+        if by_rows {
             for j in 0..nzn {
-                let k = i * nzn + j;
-                if unknown[k] {
-                    self.idx[k] = self.order.len() as u32;
-                    self.order.push(k as u32);
+                for i in 0..nxn {
+                    let k = i * nzn + j;
+                    if unknown[k] {
+                        self.idx[k] = self.order.len() as u32;
+                        self.order.push(k as u32);
+                    }
+                }
+            }
+        } else {
+            for &i in &self.cols {
+                for j in 0..nzn {
+                    let k = i * nzn + j;
+                    if unknown[k] {
+                        self.idx[k] = self.order.len() as u32;
+                        self.order.push(k as u32);
+                    }
                 }
             }
         }
@@ -2181,18 +2202,12 @@ mod tests {
         }
     }
 
-    // 6. Transient JFO on a periodic film with no pressure (U > 0, uniform
-    //    gap opening then closing): the film content is only transported, so
-    //    the stored volume changes exactly by the imposed boundary flows
-    //    (1e-12), θ stays in [0, 1], and a closing gap refills the film
-    //    (pressure builds again once θ reaches 1).
-    #[test]
-    fn transient_mass_balance_and_reformation() {
-        let (r, c) = (0.02, 20e-6);
+    /// The film of test 6: periodic, fed at one node, sliding at 5 m/s.
+    fn transient_film() -> Reynolds {
         let mut k = strip(
             48,
             8,
-            2.0 * PI * r,
+            2.0 * PI * 0.02,
             0.015,
             XBoundary::Periodic,
             Boundary::AMBIENT,
@@ -2200,31 +2215,46 @@ mod tests {
         );
         k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
         k.set_speed(5.0).unwrap();
+        k
+    }
+
+    /// Runs `steps` JFO steps of the gap opening and closing (e = 0.7 sin 50t) and checks the
+    /// mass balance of every step (1e-10 of the flows), the storage rate and θ ∈ [0, 1].
+    /// Returns whether the film cavitated.
+    fn transient_balance(k: &mut Reynolds, steps: usize) -> bool {
+        let (r, c) = (0.02, 20e-6);
         let dt = 2e-4;
-        let vol = |k: &Reynolds| k.stored_volume();
         let mut v0: Option<f64> = None;
         let mut saw_cavitation = false;
-        for s in 0..200 {
-            let t = s as f64 * dt;
-            let e = 0.7 * (50.0 * t).sin();
+        for s in 0..steps {
+            let e = 0.7 * (50.0 * s as f64 * dt).sin();
             k.set_film_fn(|x, _| c * (1.0 - e * (x / r).cos()), |_, _| 0.0)
                 .unwrap();
             k.step(dt).unwrap();
-            let v1 = vol(&k);
+            let v1 = k.stored_volume();
             let f = k.flows();
             if let Some(v0) = v0 {
                 let bal = (v1 - v0) - (f.supply - f.z_lower - f.z_upper) * dt;
                 let scale = (f.supply.abs() + f.z_lower.abs() + f.z_upper.abs()) * dt;
                 assert!(bal.abs() < 1e-10 * scale, "step {s}: {bal} vs {scale}");
-            }
-            if let Some(v0) = v0 {
                 assert!((f.storage_rate * dt - (v1 - v0)).abs() <= 1e-10 * v1);
             }
             assert!(k.fluid_fraction().iter().all(|&t| (0.0..=1.0).contains(&t)));
             saw_cavitation |= k.fluid_fraction().iter().any(|&t| t < 0.99);
             v0 = Some(v1);
         }
-        assert!(saw_cavitation);
+        saw_cavitation
+    }
+
+    // 6. Transient JFO on a periodic film with no pressure (U > 0, uniform
+    //    gap opening then closing): the film content is only transported, so
+    //    the stored volume changes exactly by the imposed boundary flows
+    //    (1e-10 of the flows per step), θ stays in [0, 1], and a closing gap refills the film
+    //    (pressure builds again once θ reaches 1).
+    #[test]
+    fn transient_mass_balance_and_reformation() {
+        let mut k = transient_film();
+        assert!(transient_balance(&mut k, 200));
         assert!(k.max_pressure() > 0.0);
     }
 
@@ -2387,6 +2417,7 @@ mod tests {
                 let w = load / lz * h0 / (MU * u * r);
                 errs.push(rel(w, w_exact));
             }
+            eprintln!("parabolic slider R/h0 {:.0}, inlet {x_in} b: relative load errors {errs:?}", r / h0);
             let coarse = errs[0].max(errs[1]);
             let fine = errs[3].max(errs[4]);
             assert!(
@@ -2433,6 +2464,7 @@ mod tests {
                 let out = f.x_lower + f.x_upper + f.z_lower + f.z_upper;
                 assert!(rel(out, v * a * b) < 1e-10, "{out}");
             }
+            eprintln!("squeeze plate b/a {aspect}: relative load errors {errs:?}");
             assert!(
                 errs[0] < 1e-3 && errs[0] / errs[1] > 3.5,
                 "b/a {aspect}: {errs:?}"
@@ -2503,42 +2535,13 @@ mod tests {
     //     exactly by the boundary flows at every step (1e-10 of the flows).
     #[test]
     fn transient_mass_balance_with_flow_factors() {
-        let (r, c) = (0.02, 20e-6);
-        let mut k = strip(
-            48,
-            8,
-            2.0 * PI * r,
-            0.015,
-            XBoundary::Periodic,
-            Boundary::AMBIENT,
-            Boundary::AMBIENT,
-        );
-        k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
-        k.set_speed(5.0).unwrap();
+        let mut k = transient_film();
         let n = k.len();
         let fx: Vec<f64> = (0..n).map(|q| 0.5 + 0.05 * (q % 9) as f64).collect();
         let fz: Vec<f64> = (0..n).map(|q| 0.7 + 0.03 * (q % 5) as f64).collect();
         let hs: Vec<f64> = (0..n).map(|q| 0.3e-6 * ((q % 11) as f64 - 5.0)).collect();
         k.set_flow_factors(&fx, &fz, Some(&hs)).unwrap();
-        let dt = 2e-4;
-        let mut v0: Option<f64> = None;
-        let mut saw_cavitation = false;
-        for s in 0..100 {
-            let e = 0.7 * (50.0 * s as f64 * dt).sin();
-            k.set_film_fn(|x, _| c * (1.0 - e * (x / r).cos()), |_, _| 0.0)
-                .unwrap();
-            k.step(dt).unwrap();
-            let v1 = k.stored_volume();
-            let f = k.flows();
-            if let Some(v0) = v0 {
-                let bal = (v1 - v0) - (f.supply - f.z_lower - f.z_upper) * dt;
-                let scale = (f.supply.abs() + f.z_lower.abs() + f.z_upper.abs()) * dt;
-                assert!(bal.abs() < 1e-10 * scale, "step {s}: {bal} vs {scale}");
-            }
-            saw_cavitation |= k.fluid_fraction().iter().any(|&t| t < 0.99);
-            v0 = Some(v1);
-        }
-        assert!(saw_cavitation);
+        assert!(transient_balance(&mut k, 100));
     }
 
     // 14. squeeze_sensitivity against central differences of the Swift–Stieber pressure in

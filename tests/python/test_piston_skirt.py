@@ -48,7 +48,7 @@ def test_fmpy_validates_and_the_ports_are_the_design_names(skirt_fmu):
 def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=()):
     """CrankTrain (fmpy) for the set `engine` from `lead_deg` before firing TDC through one
     full cycle, outputs every `step_deg` of crank angle at the set's speed; then PistonSkirt
-    (fmpy) with the set `<engine>_skirt` (and `skirt_overrides`) driven by those outputs as its
+    (fmpy) with the set `<engine>_piston_skirt` (and `skirt_overrides`) driven by those outputs as its
     input table. The first `lead_deg` let the secondary motion settle from the centred start.
     Returns the crank result, the skirt result and the mask of the full cycle. Row i of the
     skirt result is the end of the step from row i − 1, over which the inputs of row i − 1
@@ -68,7 +68,7 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
     table["time"] = crank["time"]
     for n in inputs:
         table[n] = crank[n]
-    skirt_values = dict(engine_set(f"{engine}_skirt"), **dict(skirt_overrides))
+    skirt_values = dict(engine_set(f"{engine}_piston_skirt"), **dict(skirt_overrides))
     skirt = simulate_fmu(str(skirt_fmu), start_time=0.0, stop_time=stop, step_size=interval,
                          output_interval=interval, start_values=skirt_values, input=table,
                          output=SKIRT_OUTPUTS + ["side_force", "liner_oscillator_displacement"])
@@ -108,7 +108,7 @@ def test_crf450r_driven_by_the_crank_train_stays_on_the_thrust_side_with_small_t
 
 def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # 1800 rpm, 100 µm clearance. The paper predicts a thrust-side film of about 15 µm at TDC;
-    # the E6 skirt's size, profile and roughness are assumed (fmu/systems/ricardo_e6_skirt.ssv),
+    # the E6 skirt's size, profile and roughness are assumed (fmu/systems/ricardo_e6_piston_skirt.ssv),
     # so only the order is checked: the smallest thrust film within ±30° of firing TDC lies
     # between 5 and 45 µm (a factor of 3 either way). The side force: the skirt's output is the
     # two-force con-rod's tan φ · (gas + inertia) of the CrankTrain outputs, to 2 % of its peak

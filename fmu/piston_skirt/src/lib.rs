@@ -1,7 +1,7 @@
 //! The PistonSkirt FMU: the piston's secondary motion (src/physics/piston_dynamics.rs) on the
 //! skirt–liner film (src/physics/skirt_film.rs), driven by the primary kinematics and the gas
 //! pressure. Ports as in DESIGN.md; the defaults are the Honda CRF450R skirt (values the paper
-//! does not give are assumed, see fmu/systems/*_skirt.ssv).
+//! does not give are assumed, see fmu/systems/*_piston_skirt.ssv).
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};

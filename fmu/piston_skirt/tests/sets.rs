@@ -1,4 +1,4 @@
-//! The bundled PistonSkirt parameter sets (fmu/systems/<engine>_skirt.ssv): each builds, and
+//! The bundled PistonSkirt parameter sets (fmu/systems/<engine>_piston_skirt.ssv): each builds, and
 //! agrees with the CrankTrain set of its engine on what both describe (bore, pin offset, the
 //! reciprocating mass). The acceptance runs driven by CrankTrain are tests/python/test_piston_skirt.py.
 
@@ -22,7 +22,7 @@ const ENGINES: [&str; 4] = ["ricardo_e6", "honda_crf450r_4250", "honda_crf450r_6
 #[test]
 fn every_skirt_set_builds_and_agrees_with_its_crank_train_set() {
     for engine in ENGINES {
-        let skirt = values::<PistonSkirt>(&format!("{engine}_skirt"));
+        let skirt = values::<PistonSkirt>(&format!("{engine}_piston_skirt"));
         PistonSkirt::new(&skirt, &Context { resources: None }).unwrap_or_else(|e| panic!("{engine}: {e}"));
         let crank = values::<CrankTrainModel>(engine);
         use crank_train::vr as c;
@@ -43,7 +43,7 @@ fn bad_parameters_are_refused_with_the_name() {
         (piston_skirt::film::vr::RADIAL_CLEARANCE, -1e-6, "radial_clearance"),
         (vr::LINER_TEMPERATURE, -5.0, "liner_temperature"),
     ] {
-        let mut v = values::<PistonSkirt>("honda_crf450r_4250_skirt");
+        let mut v = values::<PistonSkirt>("honda_crf450r_4250_piston_skirt");
         v.set_real(r, value);
         let e = PistonSkirt::new(&v, &Context { resources: None }).err().unwrap_or_else(|| panic!("{name} = {value} accepted"));
         assert!(e.contains(name), "{name}: {e}");
