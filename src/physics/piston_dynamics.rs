@@ -359,10 +359,10 @@ impl SecondaryMotion {
         x: &Vector3<f64>,
         v: &Vector3<f64>,
         p: &Primary,
-        g0: &Vector3<f64>,
         loads: &SkirtLoads,
         count: &mut usize,
     ) -> Result<Matrix3<f64>, String> {
+        let g0 = self.forces(x, v, p, loads);
         // The film's length scale is its thickness where it has one, else the displacement.
         let pos = self.skirt(x, v, p);
         let films = [loads.min_film_thrust, loads.min_film_antithrust];
@@ -394,8 +394,7 @@ impl SecondaryMotion {
 
     /// The film's linearisation (∂G/∂v, ∂G/∂x) at a state.
     fn linearise(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads, count: &mut usize) -> Result<Linearisation, String> {
-        let g = self.forces(x, v, p, loads);
-        Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, &g, loads, count)? })
+        Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, loads, count)? })
     }
 
     /// One backward-Euler step of h from (x, v): x' = x + h v', M (v' − v) = h G(x', v'),
@@ -495,7 +494,8 @@ impl SecondaryMotion {
         let mut x = Vector3::from(state.position);
         let mut v = Vector3::from(state.velocity);
         let mut t = 0.0;
-        let mut h = if cfg.fixed || !(state.next_step > 0.0) { cfg.max_step } else { state.next_step.min(cfg.max_step) };
+        let proposed = state.next_step;
+        let mut h = if cfg.fixed || proposed.is_nan() || proposed <= 0.0 { cfg.max_step } else { proposed.min(cfg.max_step) };
         let mut loads = self.loads(film, &x, &v, p, count)?;
         let mut lin = match &state.linearisation {
             Some(a) => Linearisation::from_array(a),
