@@ -748,7 +748,8 @@ pub(crate) mod tests {
     fn fixed_steps_converge_at_first_order_to_the_damped_oscillator() {
         // k = 1e6 N/m per pad, c = 20 N·s/m: ω_n = 2.7e3 rad/s, ζ = 0.02 (lightly damped, so
         // phase and amplitude errors show). Errors at t = 5 ms with h = 10, 5, 2.5 µs halve per
-        // halving of h (ratio between 1.8 and 2.2, the asymptotic range of backward Euler).
+        // halving of h (ratio between 1.8 and 2.2, the asymptotic range of backward Euler;
+        // measured 1.88, 1.94 in position and 1.91, 1.96 in velocity).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -779,7 +780,7 @@ pub(crate) mod tests {
         // Adaptive: backward Euler on a contractive (damped) problem keeps the global error
         // below the sum of its local errors, so after 5 ms the error is below (accepted steps)
         // × tolerance. With the step from the local error, h ∝ √tol, so the global error goes
-        // as √tol: 100× tighter cuts it ≈ 10× (accepted between 5× and 20×).
+        // as √tol: 100× tighter cuts it ≈ 10× (accepted between 5× and 20×; measured 9.9×).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -842,8 +843,9 @@ pub(crate) mod tests {
         // film from 20 µm to below 0.5 µm (where the film's damping time m/C is 2 ns against
         // 10 µs steps) with every film positive. The residual is the integration error; read
         // as a film error it stays within the sum of the local tolerances of the steps taken
-        // (the squeeze film's slow mode is neutral, so local errors add up), at two tolerances.
-        // After 20 ms the massless closed form holds to 1e-3 in h.
+        // (the squeeze film's slow mode is neutral, so local errors add up), at two tolerances
+        // (measured 0.12 and 0.11 of that sum; smallest film 0.32 µm). After 20 ms the massless
+        // closed form holds to 1e-3 in h (measured 9.4e-4 and 4.4e-4: the inertia's share).
         for tol in [1e-10, 1e-12] {
             let (worst, min_film, quasi) = squeeze_residual(tol);
             assert!(worst < 1.0, "tol {tol}: residual {worst} × Σ tolerances");
