@@ -63,9 +63,12 @@ enum Command {
         /// Macro step (s).
         #[arg(long)]
         step: Option<f64>,
-        /// jacobi, gauss-seidel or iterative.
+        /// jacobi, gauss-seidel, iterative, linear-implicit or newton.
         #[arg(long)]
         algorithm: Option<String>,
+        /// linear-implicit and newton: compute the step sensitivities every this many macro steps.
+        #[arg(long)]
+        sensitivity_interval: Option<usize>,
         /// Input extrapolation order 0, 1 or 2.
         #[arg(long)]
         extrapolation: Option<usize>,
@@ -100,6 +103,15 @@ enum Command {
         /// Benchmark case: 1 undamped, 2 damped (0.01 N·s/m everywhere).
         #[arg(long, default_value_t = 1)]
         case: u8,
+        /// Coupling spring stiffness kc (N/m) instead of the benchmark's 100 (e.g. 1e5: stiff).
+        #[arg(long)]
+        kc: Option<f64>,
+        /// Macro steps to run (s), comma separated (default 2e-2,1e-2,5e-3,2e-3,1e-3,5e-4).
+        #[arg(long, value_delimiter = ',')]
+        steps: Vec<f64>,
+        /// Algorithms to run, comma separated (default: all but newton).
+        #[arg(long, value_delimiter = ',')]
+        algorithms: Vec<String>,
     },
     /// Benchmarks, one JSON object per line.
     Bench {
@@ -152,9 +164,9 @@ fn main() -> ExitCode {
         Command::Demo { fmu_dir, engine, cycles, output } => demo(&fmu_dir.join("JournalBearing.fmu"), &output)
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
-        Command::OscillatorStudy { system, case } => oscillator_study(&system, case),
-        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot } => {
-            let mut options = SimulateOptions { start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval };
+        Command::OscillatorStudy { system, case, kc, steps, algorithms } => oscillator_study(&system, case, kc, &steps, &algorithms),
+        Command::Simulate { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot } => {
+            let mut options = SimulateOptions { start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval };
             simulate(system, &mut options, &output, &record, plot.as_deref())
         }
     };
@@ -440,7 +452,9 @@ fn crank_demo(fmu_path: &Path, engine: &Path, cycles: usize, out: &Path) -> Resu
     Ok(())
 }
 
-fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
+/// The two-mass oscillator study. A run that diverges (an FMU refuses a non-finite input, or
+/// the error is not finite) prints `inf` as its error, with the reason on stderr.
+fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algorithms: &[String]) -> Result<(), String> {
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     use tribodyn::master::ssv::ParameterValue;
     use tribodyn::master::verification::TwoMass;
@@ -448,24 +462,44 @@ fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
         return Err(format!("case {case} is not 1 or 2"));
     }
     let mut system = tribodyn::master::system::System::read(path)?;
-    let exact = TwoMass::case(case);
+    let mut exact = TwoMass::case(case);
     let damping = if case == 2 { 0.01 } else { 0.0 };
+    if let Some(kc) = kc {
+        if !(kc.is_finite() && kc >= 0.0) {
+            return Err(format!("kc = {kc} must be finite and not negative"));
+        }
+        exact.kc = kc;
+    }
     for c in &mut system.components {
         let names: &[&str] = if c.name == "a" { &["c1", "cc"] } else { &["c2"] };
-        c.parameters.retain(|(n, _)| !names.contains(&n.as_str()));
+        c.parameters.retain(|(n, _)| !names.contains(&n.as_str()) && n != "kc");
         c.parameters.extend(names.iter().map(|n| (n.to_string(), ParameterValue::Real(damping))));
+        if c.name == "a" {
+            c.parameters.push(("kc".to_string(), ParameterValue::Real(exact.kc)));
+        }
     }
+    let algorithms: Vec<Algorithm> = if algorithms.is_empty() {
+        vec![Algorithm::Jacobi, Algorithm::GaussSeidel, Algorithm::Iterative, Algorithm::LinearImplicit]
+    } else {
+        algorithms.iter().map(|a| Algorithm::parse(a)).collect::<Result<_, _>>()?
+    };
+    let steps: &[f64] = if steps.is_empty() { &[2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4] } else { steps };
     let loaded = Loaded::load(&system)?;
     let record = ["a.x1".to_string(), "b.x2".to_string()];
     println!("algorithm,extrapolation,step,max_error");
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel, Algorithm::Iterative] {
+    for &algorithm in &algorithms {
         for extrapolation in 0..=2 {
-            for step in [2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4] {
+            for &step in steps {
                 let settings = Settings { algorithm, step, extrapolation, ..Settings::default() };
-                let run = cosim::simulate(&system, &loaded, &settings, 0.0, TwoMass::STOP_TIME, &record)?;
-                if let Some(why) = run.stopped {
-                    return Err(why);
-                }
+                let run = match cosim::simulate(&system, &loaded, &settings, 0.0, TwoMass::STOP_TIME, &record) {
+                    Ok(run) => run,
+                    Err(e) if e.contains("not a finite number") || e.contains("not finite") => {
+                        eprintln!("{} {extrapolation} {step:e}: {e}", algorithm.name());
+                        println!("{},{extrapolation},{step:e},inf", algorithm.name());
+                        continue;
+                    }
+                    Err(e) => return Err(e),
+                };
                 let error = run
                     .rows
                     .iter()
@@ -474,7 +508,14 @@ fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
                         (r[1] - z[0]).abs().max((r[2] - z[2]).abs())
                     })
                     .fold(0.0, f64::max);
-                println!("{},{extrapolation},{step:e},{error:.6e}", algorithm.name());
+                if let Some(why) = &run.stopped {
+                    eprintln!("{} {extrapolation} {step:e}: diverged, {why}", algorithm.name());
+                    println!("{},{extrapolation},{step:e},inf", algorithm.name());
+                } else if !error.is_finite() {
+                    println!("{},{extrapolation},{step:e},inf", algorithm.name());
+                } else {
+                    println!("{},{extrapolation},{step:e},{error:.6e}", algorithm.name());
+                }
             }
         }
     }
@@ -487,6 +528,7 @@ struct SimulateOptions {
     stop_time: Option<f64>,
     step: Option<f64>,
     algorithm: Option<String>,
+    sensitivity_interval: Option<usize>,
     extrapolation: Option<usize>,
     step_tolerance: Option<f64>,
     no_exchange: bool,
@@ -495,7 +537,7 @@ struct SimulateOptions {
 }
 
 fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>) -> Result<(), String> {
-    let SimulateOptions { start_time, stop_time, step, ref algorithm, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
+    let SimulateOptions { start_time, stop_time, step, ref algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
     let algorithm = algorithm.clone();
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     let path = system.unwrap_or_else(|| PathBuf::from("fmu/systems/oscillator/oscillator.ssd"));
@@ -509,6 +551,9 @@ fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, rec
     }
     if let Some(k) = extrapolation {
         settings.extrapolation = k;
+    }
+    if let Some(k) = sensitivity_interval {
+        settings.sensitivity_interval = k;
     }
     if step_tolerance.is_some() {
         settings.step_tolerance = step_tolerance;

@@ -8,6 +8,35 @@
 //! extrapolated from the output history by a polynomial of order 0, 1 or 2, evaluated at the
 //! step's midpoint for orders ≥ 1 (the value a held input should have to be exact on average);
 //! the history starts with small start-up steps, so the first macro steps are not zero-order.
+//!
+//! ## The linear-implicit coupling (Kübler & Schiehlen 2000, "Two methods of simulator coupling")
+//!
+//! The unknowns of a macro step [t, t + H] are the end values e_k of the coupled outputs, one per
+//! connection k (input u_k = f_k y_k + o_k). With the inputs over the step built from each
+//! connection's history closed by (t + H, e) — the polynomial through them for an FMU that
+//! interpolates its inputs, else held at the mean of the last point and e, as in the iterative
+//! coupling — every FMU i steps from its saved state x_i(t), its inputs are then set to their end
+//! values f e + o, and its coupled outputs are read:
+//!
+//!   Y_k(e) = y_k(x_i(t), u over the step, u(t + H)),   i the FMU that connection k reads.
+//!
+//! The coupled step is the root of r(e) = e − Y(e). From the extrapolated prediction e⁰ (the
+//! history's polynomial at t + H), one Newton step with the step sensitivities S = ∂Y/∂e,
+//!
+//!   (I − S) Δe = Y(e⁰) − e⁰,   e¹ = e⁰ + Δe,
+//!
+//! and every FMU re-steps from its saved state with the inputs through e¹. S_kj is non-zero only
+//! where connection j drives the FMU that connection k reads; its column j comes from one extra
+//! step of that FMU from its saved state with e_j perturbed by δ_j = √ε·max(|u_j|, nominal of
+//! u_j)/|f_j| (forward difference, rollback by fmi2SetFMUstate), or, for a component declared
+//! without state (`sensitivity.<component> = directional`), from fmi2GetDirectionalDerivative
+//! at the predicted end values: S_kj = f_j ∂y_k/∂u_j. For a linear system Y is affine in e and
+//! the one Newton step lands on the fixed point the iterative coupling converges to (up to the
+//! difference quotient's rounding), at a cost of one step per FMU, one per coupled input and
+//! one more per FMU, however stiff the coupling: this is what keeps stiff films stable where
+//! Jacobi and Gauss–Seidel diverge. S can be kept for `sensitivity_interval` macro steps of the
+//! same size. The `newton` algorithm repeats the correction with the same S (a simplified
+//! Newton iteration) until |r| is under the tolerance; `linear-implicit` stops after one.
 
 use super::import::{Fmu, Slave};
 use super::system::System;
@@ -20,6 +49,10 @@ pub enum Algorithm {
     Jacobi,
     GaussSeidel,
     Iterative,
+    /// One Newton step on the interface with the FMUs' step sensitivities (module doc).
+    LinearImplicit,
+    /// The linear-implicit correction repeated to the tolerance (simplified Newton).
+    Newton,
 }
 
 impl Algorithm {
@@ -28,7 +61,9 @@ impl Algorithm {
             "jacobi" => Ok(Algorithm::Jacobi),
             "gauss-seidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
             "iterative" => Ok(Algorithm::Iterative),
-            other => Err(format!("unknown algorithm '{other}' (jacobi, gauss-seidel, iterative)")),
+            "linear-implicit" | "linear_implicit" => Ok(Algorithm::LinearImplicit),
+            "newton" => Ok(Algorithm::Newton),
+            other => Err(format!("unknown algorithm '{other}' (jacobi, gauss-seidel, iterative, linear-implicit, newton)")),
         }
     }
 
@@ -37,7 +72,19 @@ impl Algorithm {
             Algorithm::Jacobi => "jacobi",
             Algorithm::GaussSeidel => "gauss-seidel",
             Algorithm::Iterative => "iterative",
+            Algorithm::LinearImplicit => "linear-implicit",
+            Algorithm::Newton => "newton",
         }
+    }
+
+    /// Whether the algorithm re-steps FMUs from saved states (needs canGetAndSetFMUstate).
+    pub fn rolls_back(self) -> bool {
+        matches!(self, Algorithm::Iterative | Algorithm::LinearImplicit | Algorithm::Newton)
+    }
+
+    /// Whether the algorithm uses step sensitivities (linear-implicit and newton).
+    pub fn implicit(self) -> bool {
+        matches!(self, Algorithm::LinearImplicit | Algorithm::Newton)
     }
 }
 
@@ -71,6 +118,12 @@ pub struct Settings {
     /// Record a row at most this often (s); every macro step when None. The last point is
     /// always recorded.
     pub output_interval: Option<f64>,
+    /// Linear-implicit and newton: the step sensitivities are computed anew every this many
+    /// macro steps (and whenever the step size changes); 1 = every step.
+    pub sensitivity_interval: usize,
+    /// Linear-implicit and newton: components whose sensitivities come from
+    /// fmi2GetDirectionalDerivative instead of a perturbed step (declared without state).
+    pub directional: Vec<String>,
 }
 
 impl Default for Settings {
@@ -89,6 +142,8 @@ impl Default for Settings {
             max_step: f64::INFINITY,
             rates: BTreeMap::new(),
             output_interval: None,
+            sensitivity_interval: 1,
+            directional: Vec::new(),
         }
     }
 }
@@ -118,6 +173,15 @@ impl Settings {
                 "min_step" => s.min_step = number()?,
                 "max_step" => s.max_step = number()?,
                 "output_interval" => s.output_interval = Some(number()?),
+                "sensitivity_interval" => s.sensitivity_interval = number()? as usize,
+                k if k.starts_with("sensitivity.") => {
+                    let name = k["sensitivity.".len()..].to_string();
+                    match value.as_str() {
+                        "directional" => s.directional.push(name),
+                        "finite-difference" => s.directional.retain(|n| *n != name),
+                        other => return Err(format!("master setting {k} = '{other}' is not directional or finite-difference")),
+                    }
+                }
                 k if k.starts_with("rate.") => {
                     s.rates.insert(k["rate.".len()..].to_string(), number()? as usize);
                 }
@@ -145,8 +209,11 @@ impl Settings {
         if let Some((name, n)) = self.rates.iter().find(|(_, &n)| n == 0) {
             return Err(format!("the rate of '{name}' is {n}: it must be a positive integer"));
         }
-        if self.multirate() && (self.algorithm == Algorithm::Iterative || self.step_tolerance.is_some()) {
+        if self.multirate() && (self.algorithm.rolls_back() || self.step_tolerance.is_some()) {
             return Err("multi-rate runs with jacobi or gauss-seidel at a fixed macro step".into());
+        }
+        if self.sensitivity_interval == 0 {
+            return Err("the sensitivity interval must be at least 1 macro step".into());
         }
         Ok(())
     }
@@ -161,6 +228,8 @@ struct Link {
     to_vr: u32,
     factor: f64,
     offset: f64,
+    /// The nominal of the input (1 when its FMU gives none): the scale of its perturbation.
+    nominal: f64,
     /// The source output's recent values (time, value), newest last.
     history: Vec<(f64, f64)>,
 }
@@ -257,6 +326,17 @@ struct Master<'a> {
     settings: Settings,
     /// Gauss–Seidel order.
     order: Vec<usize>,
+    /// Linear-implicit: the slaves whose sensitivities come from directional derivatives.
+    directional: Vec<bool>,
+    /// Linear-implicit: the last step sensitivities S = ∂Y/∂e, the step they are for and how many
+    /// macro steps they have served.
+    sensitivity: Option<Sensitivity>,
+}
+
+struct Sensitivity {
+    step: f64,
+    uses: usize,
+    matrix: nalgebra::DMatrix<f64>,
 }
 
 /// Simulates `system` from `start` to `stop`, recording `record` ("component.variable"; empty:
@@ -364,13 +444,30 @@ pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f6
 
 impl<'a> Master<'a> {
     fn new(system: &System, loaded: &'a Loaded, settings: &Settings) -> Result<Master<'a>, String> {
-        let needs_rollback = settings.algorithm == Algorithm::Iterative || settings.step_tolerance.is_some();
+        let needs_rollback = settings.algorithm.rolls_back() || settings.step_tolerance.is_some();
         if needs_rollback {
             if let Some((c, _)) = system.components.iter().zip(&loaded.fmus).find(|(_, f)| !f.description.can_get_and_set_state) {
+                let who = if settings.algorithm.rolls_back() {
+                    format!("the {} coupling", settings.algorithm.name())
+                } else {
+                    "the variable step".to_string()
+                };
                 return Err(format!(
                     "component '{}' cannot save and restore its state (canGetAndSetFMUstate is false): \
-                     the iterative coupling and the variable step need it; use jacobi or gauss-seidel at a fixed step",
+                     {who} re-steps FMUs from saved states and needs it; use jacobi or gauss-seidel at a fixed step",
                     c.name
+                ));
+            }
+        }
+        for name in &settings.directional {
+            let i = system
+                .components
+                .iter()
+                .position(|c| c.name == *name)
+                .ok_or_else(|| format!("master setting sensitivity.{name}: no component '{name}'"))?;
+            if !loaded.fmus[i].description.provides_directional_derivative {
+                return Err(format!(
+                    "master setting sensitivity.{name} = directional: component '{name}' does not provide directional derivatives (providesDirectionalDerivative is false)"
                 ));
             }
         }
@@ -388,7 +485,8 @@ impl<'a> Master<'a> {
             let (from, to) = (index(&c.from_component)?, index(&c.to_component)?);
             let from_vr = slaves[from].description().variable(&c.from_connector)?.value_reference;
             let to_vr = slaves[to].description().variable(&c.to_connector)?.value_reference;
-            links.push(Link { from, from_vr, to, to_vr, factor: c.factor, offset: c.offset, history: Vec::new() });
+            let nominal = slaves[to].description().variable(&c.to_connector)?.nominal.unwrap_or(1.0).abs();
+            links.push(Link { from, from_vr, to, to_vr, factor: c.factor, offset: c.offset, nominal, history: Vec::new() });
         }
         let order = stepping_order(slaves.len(), &links);
         for name in settings.rates.keys() {
@@ -396,7 +494,8 @@ impl<'a> Master<'a> {
         }
         let rates = system.components.iter().map(|c| settings.rates.get(&c.name).copied().unwrap_or(1)).collect();
         let window_end = vec![f64::NAN; slaves.len()];
-        Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), order })
+        let directional = system.components.iter().map(|c| settings.directional.contains(&c.name)).collect();
+        Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), order, directional, sensitivity: None })
     }
 
     fn recorded(&self, system: &System, record: &[String]) -> Result<Vec<(String, usize, u32)>, String> {
@@ -699,6 +798,167 @@ impl<'a> Master<'a> {
         }
     }
 
+    /// Sets link k's input for the step [t, t + h] from its history closed by the end value
+    /// `end` at t + h: the polynomial through them for an FMU that interpolates its inputs, else
+    /// held at the mean of the newest point and the end value (the iterative and implicit schemes).
+    fn feed_to_end(&mut self, k: usize, end: f64, t: f64, h: f64) -> Result<(), String> {
+        let mut points = self.links[k].history.clone();
+        points.push((t + h, end));
+        if self.slaves[self.links[k].to].description().can_interpolate_inputs {
+            self.feed(k, &points, t, h)
+        } else {
+            let n = points.len();
+            self.write(k, 0.5 * (points[n - 2].1 + points[n - 1].1))
+        }
+    }
+
+    /// Y_i(e) of the module doc: slave i steps over [t, t + h] with its inputs through the end
+    /// values `ends`, its inputs are set to those end values, and the outputs of the links it
+    /// feeds are read (as (link, value)).
+    fn respond(&mut self, i: usize, t: f64, h: f64, ends: &[f64]) -> Result<Result<Vec<(usize, f64)>, String>, Discarded> {
+        macro_rules! tryf {
+            ($e:expr) => {
+                match $e {
+                    Ok(v) => v,
+                    Err(e) => return Ok(Err(e)),
+                }
+            };
+        }
+        let inputs: Vec<usize> = (0..self.links.len()).filter(|&k| self.links[k].to == i).collect();
+        for &k in &inputs {
+            tryf!(self.feed_to_end(k, ends[k], t, h));
+        }
+        tryf!(self.step_slave(i, t, h)?);
+        for &k in &inputs {
+            tryf!(self.write(k, ends[k]));
+        }
+        let outputs: Vec<usize> = (0..self.links.len()).filter(|&k| self.links[k].from == i).collect();
+        Ok(Ok(tryf!(outputs.into_iter().map(|k| self.read(k).map(|y| (k, y))).collect::<Result<Vec<_>, String>>())))
+    }
+
+    /// Every slave's response Y(e), one value per link (module doc).
+    fn respond_all(&mut self, t: f64, h: f64, ends: &[f64]) -> Result<Result<Vec<f64>, String>, Discarded> {
+        let mut y = vec![f64::NAN; self.links.len()];
+        for i in 0..self.slaves.len() {
+            match self.respond(i, t, h, ends)? {
+                Ok(values) => values.into_iter().for_each(|(k, v)| y[k] = v),
+                Err(e) => return Ok(Err(e)),
+            }
+        }
+        Ok(Ok(y))
+    }
+
+    /// The step sensitivities S_kj = ∂Y_k/∂e_j at the prediction `ends` with responses `y`
+    /// (module doc): directional derivatives for the slaves declared without state (evaluated
+    /// first, while every slave is at its predicted end), then one perturbed step per coupled
+    /// input of every other slave from its saved state.
+    fn sensitivities(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], ends: &[f64], y: &[f64]) -> Result<Result<nalgebra::DMatrix<f64>, String>, Discarded> {
+        macro_rules! tryf {
+            ($e:expr) => {
+                match $e {
+                    Ok(v) => v,
+                    Err(e) => return Ok(Err(e)),
+                }
+            };
+        }
+        let n = self.links.len();
+        let mut s = nalgebra::DMatrix::<f64>::zeros(n, n);
+        let readers = |links: &[Link], i: usize| -> Vec<usize> { (0..links.len()).filter(|&k| links[k].from == i).collect() };
+        for j in 0..n {
+            let (i, factor) = (self.links[j].to, self.links[j].factor);
+            if !self.directional[i] || factor == 0.0 {
+                continue;
+            }
+            let reading = readers(&self.links, i);
+            if reading.is_empty() {
+                continue;
+            }
+            let unknowns: Vec<u32> = reading.iter().map(|&k| self.links[k].from_vr).collect();
+            let input = self.links[j].to_vr;
+            let column = tryf!(self.slaves[i].directional_derivative(&unknowns, &[input], &[1.0]));
+            for (&k, d) in reading.iter().zip(column) {
+                s[(k, j)] = factor * d;
+            }
+        }
+        for j in 0..n {
+            let (i, factor) = (self.links[j].to, self.links[j].factor);
+            if self.directional[i] || factor == 0.0 || readers(&self.links, i).is_empty() {
+                continue;
+            }
+            // δ_j: √ε of the input's size or its nominal, whichever is larger, in source units.
+            let input = factor * ends[j] + self.links[j].offset;
+            let delta = f64::EPSILON.sqrt() * input.abs().max(self.links[j].nominal) / factor.abs();
+            let mut perturbed = ends.to_vec();
+            perturbed[j] += delta;
+            tryf!(self.slaves[i].set_state(states[i]));
+            for (k, value) in tryf!(self.respond(i, t, h, &perturbed)?) {
+                s[(k, j)] = (value - y[k]) / delta;
+            }
+        }
+        Ok(Ok(s))
+    }
+
+    /// The linear-implicit step (and the newton iteration): predict, respond, correct by the
+    /// Newton step with the step sensitivities, re-step from the saved states (module doc).
+    fn implicit_step(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], run: &mut Run) -> Result<Result<(), String>, Discarded> {
+        macro_rules! tryf {
+            ($e:expr) => {
+                match $e {
+                    Ok(v) => v,
+                    Err(e) => return Ok(Err(e)),
+                }
+            };
+        }
+        let n = self.links.len();
+        let order = self.settings.extrapolation;
+        // e⁰: the history's polynomial of the extrapolation order at t + h.
+        let mut ends: Vec<f64> = self
+            .links
+            .iter()
+            .map(|l| fit(&l.history[l.history.len().saturating_sub(order + 1)..], t + h)[0])
+            .collect();
+        let mut y = tryf!(self.respond_all(t, h, &ends)?);
+        let reuse = match &self.sensitivity {
+            Some(s) => s.uses < self.settings.sensitivity_interval && (s.step - h).abs() <= 1e-12 * h,
+            None => false,
+        };
+        if !reuse {
+            let matrix = tryf!(self.sensitivities(t, h, states, &ends, &y)?);
+            self.sensitivity = Some(Sensitivity { step: h, uses: 0, matrix });
+        }
+        let lu = {
+            let s = self.sensitivity.as_mut().expect("set above");
+            s.uses += 1;
+            (nalgebra::DMatrix::<f64>::identity(n, n) - &s.matrix).lu()
+        };
+        let corrections = if self.settings.algorithm == Algorithm::Newton { self.settings.max_iterations } else { 1 };
+        for pass in 0..corrections {
+            let residual = nalgebra::DVector::from_iterator(n, y.iter().zip(&ends).map(|(y, e)| y - e));
+            let scale = ends.iter().chain(&y).fold(0.0f64, |m, v| m.max(v.abs()));
+            if pass > 0 && residual.amax() <= self.settings.tolerance * scale.max(1e-300) {
+                return Ok(Ok(()));
+            }
+            let step = match lu.solve(&residual) {
+                Some(step) => step,
+                None => return Ok(Err("the interface matrix I − S of the step sensitivities is singular".into())),
+            };
+            for (e, d) in ends.iter_mut().zip(step.iter()) {
+                *e += d;
+            }
+            run.iterations += 1;
+            tryf!(self.restore(states));
+            y = tryf!(self.respond_all(t, h, &ends)?);
+        }
+        if self.settings.algorithm == Algorithm::Newton {
+            let change = y.iter().zip(&ends).map(|(y, e)| (y - e).abs()).fold(0.0, f64::max);
+            let scale = ends.iter().chain(&y).fold(0.0f64, |m, v| m.max(v.abs()));
+            if change > self.settings.tolerance * scale.max(1e-300) {
+                return Ok(Err(format!("the newton coupling did not converge in {} corrections", self.settings.max_iterations)));
+            }
+        }
+        Ok(Ok(()))
+    }
+
     fn attempt(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], run: &mut Run) -> Result<Result<(), String>, Discarded> {
         macro_rules! tryf {
             ($e:expr) => {
@@ -790,15 +1050,12 @@ impl<'a> Master<'a> {
                         tryf!(self.restore(states));
                     }
                     for k in 0..self.links.len() {
-                        let mut points = self.links[k].history.clone();
-                        if let Some(e) = &ends {
-                            points.push((t + h, e[k]));
-                        }
-                        if ends.is_some() && !self.slaves[self.links[k].to].description().can_interpolate_inputs {
-                            let n = points.len();
-                            tryf!(self.write(k, 0.5 * (points[n - 2].1 + points[n - 1].1)));
-                        } else {
-                            tryf!(self.feed(k, &points, t, h));
+                        match &ends {
+                            Some(e) => tryf!(self.feed_to_end(k, e[k], t, h)),
+                            None => {
+                                let points = self.links[k].history.clone();
+                                tryf!(self.feed(k, &points, t, h));
+                            }
                         }
                     }
                     for i in 0..self.slaves.len() {
@@ -827,6 +1084,7 @@ impl<'a> Master<'a> {
                     )));
                 }
             }
+            Algorithm::LinearImplicit | Algorithm::Newton => tryf!(self.implicit_step(t, h, states, run)?),
         }
         for i in 0..self.slaves.len() {
             if self.active(i) {
@@ -930,7 +1188,7 @@ mod tests {
         let slope = (p(0.5) - p(0.3)) / 0.2;
         assert!((v - (p(0.5) + slope * 0.4)).abs() < 1e-12 && (d1 - slope).abs() < 1e-12);
         assert_eq!(fit(&points[2..], 0.9), [p(0.5), 0.0, 0.0]);
-        let mut link = Link { from: 0, from_vr: 0, to: 1, to_vr: 0, factor: 1.0, offset: 0.0, history: vec![] };
+        let mut link = Link { from: 0, from_vr: 0, to: 1, to_vr: 0, factor: 1.0, offset: 0.0, nominal: 1.0, history: vec![] };
         for (t, y) in points.iter().chain(&[(0.7, 1.0)]) {
             link.push(*t, *y);
         }
@@ -939,7 +1197,7 @@ mod tests {
 
     #[test]
     fn gauss_seidel_order_puts_sources_first() {
-        let link = |from, to| Link { from, from_vr: 0, to, to_vr: 0, factor: 1.0, offset: 0.0, history: vec![] };
+        let link = |from, to| Link { from, from_vr: 0, to, to_vr: 0, factor: 1.0, offset: 0.0, nominal: 1.0, history: vec![] };
         // 2 → 0 → 1, and 1 → 0 (a loop between 0 and 1): 2 first, then the loop by index.
         let links = [link(2, 0), link(0, 1), link(1, 0)];
         assert_eq!(stepping_order(3, &links), vec![2, 0, 1]);

@@ -16,6 +16,8 @@ pub struct ImportedVariable {
     pub type_name: String,
     pub causality: String,
     pub variability: String,
+    /// The Real element's `nominal` attribute (the scale of its values), if given.
+    pub nominal: Option<f64>,
 }
 
 /// What the master needs from modelDescription.xml.
@@ -89,6 +91,7 @@ impl Description {
                         type_name: String::new(),
                         causality,
                         variability,
+                        nominal: None,
                     };
                     if is_empty {
                         return Err(format!("variable '{}' has no type element", v.name));
@@ -111,6 +114,10 @@ impl Description {
                 name @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
                     if let Some(v) = current.as_mut() {
                         v.type_name = String::from_utf8_lossy(name).into_owned();
+                        if let Some(text) = attrs.get("nominal") {
+                            let x: f64 = text.trim().parse().map_err(|_| format!("variable '{}' has a bad nominal '{text}'", v.name))?;
+                            v.nominal = Some(x);
+                        }
                     }
                 }
                 _ => {}
