@@ -1211,6 +1211,22 @@ mod tests {
         system.settings.insert("extrapolation".into(), "2".into());
         let s = Settings::for_system(&system).unwrap();
         assert_eq!((s.algorithm, s.step, s.extrapolation), (Algorithm::Jacobi, 2e-3, 2));
+        // The linear-implicit coupling and its options from the annotation.
+        system.settings.insert("algorithm".into(), "linear-implicit".into());
+        system.settings.insert("sensitivity_interval".into(), "4".into());
+        system.settings.insert("sensitivity.bearing".into(), "directional".into());
+        let s = Settings::for_system(&system).unwrap();
+        assert_eq!((s.algorithm, s.sensitivity_interval, s.directional.clone()), (Algorithm::LinearImplicit, 4, vec!["bearing".to_string()]));
+        assert!(s.algorithm.rolls_back() && s.algorithm.implicit());
+        system.settings.insert("sensitivity.bearing".into(), "guess".into());
+        assert!(Settings::for_system(&system).unwrap_err().contains("not directional or finite-difference"));
+        system.settings.remove("sensitivity.bearing");
+        system.settings.insert("sensitivity_interval".into(), "0".into());
+        assert!(Settings::for_system(&system).unwrap_err().contains("sensitivity interval"));
+        system.settings.remove("sensitivity_interval");
+        for name in ["jacobi", "gauss-seidel", "iterative", "linear-implicit", "newton"] {
+            assert_eq!(Algorithm::parse(name).unwrap().name(), name);
+        }
         system.settings.insert("algorithm".into(), "magic".into());
         assert!(Settings::for_system(&system).unwrap_err().contains("unknown algorithm 'magic'"));
         system.settings.insert("algorithm".into(), "gs".into());

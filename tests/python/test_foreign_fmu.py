@@ -866,8 +866,10 @@ def test_master_runs_the_foreign_fmu_as_it_runs_oscillator_b(foreign, algorithm,
 
 
 @pytest.mark.parametrize("options", [["--algorithm", "iterative"],
+                                     ["--algorithm", "linear-implicit"],
+                                     ["--algorithm", "newton"],
                                      ["--algorithm", "jacobi", "--step-tolerance", "1e-6"]],
-                         ids=["iterative", "variable-step"])
+                         ids=["iterative", "linear-implicit", "newton", "variable-step"])
 def test_master_refuses_rollback_with_an_fmu_that_cannot_save_its_state(foreign, options, tmp_path):
     require_built()
     folder, _, _ = foreign
@@ -879,3 +881,6 @@ def test_master_refuses_rollback_with_an_fmu_that_cannot_save_its_state(foreign,
     assert "state" in message and ("'b'" in message or "ForeignMass" in message), message
     # Refused up front with the reason, not after an fmi2GetFMUstate call failed inside the FMU.
     assert "not supported by ForeignMass" not in message, message
+    if options[1] != "jacobi":
+        # The refusing algorithm is named (the linear-implicit one re-steps for its sensitivities).
+        assert f"the {options[1]} coupling" in message, message

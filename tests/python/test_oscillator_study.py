@@ -20,7 +20,7 @@ def study():
 
 # Expected global order: held inputs (order 0) are first order; the inputs' polynomial of order k
 # followed over the step (the oscillators interpolate their inputs) makes the scheme order k + 1.
-@pytest.mark.parametrize("algorithm", ["jacobi", "gauss-seidel", "iterative"])
+@pytest.mark.parametrize("algorithm", ["jacobi", "gauss-seidel", "iterative", "linear-implicit"])
 @pytest.mark.parametrize("extrapolation,order", [(0, 1), (1, 2), (2, 3)])
 def test_each_scheme_converges_at_its_order(study, algorithm, extrapolation, order):
     # The observed order between H = 1e-3 and 5e-4 s is within 0.3 of the expected one.

@@ -1,0 +1,138 @@
+"""The linear-implicit macro-step coupling (`--algorithm linear-implicit`, src/master/cosim.rs):
+one Newton step on the interface with the FMUs' step sensitivities from perturbed re-steps.
+
+On the linear two-mass oscillator the interface map is affine, so the one Newton step lands on
+the fixed point the iterative coupling converges to; with a stiff coupling spring (kc = 1e5 and
+1e6 N/m instead of 100) Jacobi and Gauss-Seidel diverge at H = 1 ms where the linear-implicit
+scheme with linear inputs stays bounded, and it converges at its order once H resolves the
+coupling's frequency. Needs the release build (scripts/build-fmus)."""
+
+import csv
+import io
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import REPO, TRIBODYN
+
+RECORD = ["a.x1", "b.x2"]
+
+
+def study(*args):
+    """`tribodyn oscillator-study ARGS` as {(algorithm, extrapolation, step): max_error}."""
+    out = subprocess.run([str(TRIBODYN), "oscillator-study", *args], cwd=REPO, capture_output=True, text=True,
+                         check=True, timeout=600)
+    rows = list(csv.DictReader(io.StringIO(out.stdout)))
+    return {(r["algorithm"], int(r["extrapolation"]), float(r["step"])): float(r["max_error"]) for r in rows}
+
+
+def simulate(tmp_path, tag, *args):
+    out = tmp_path / f"{tag}.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", "--output", str(out), "--record", ",".join(RECORD), *args],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, f"{args}:\n{proc.stdout}\n{proc.stderr}"
+    return np.loadtxt(out, delimiter=",", skiprows=1), proc.stdout
+
+
+@pytest.mark.parametrize("extrapolation", [0, 1, 2])
+def test_one_newton_step_is_the_converged_iterative_coupling_on_the_linear_benchmark(tmp_path, extrapolation):
+    # The interface residual is affine in the end values, and the forward difference of a linear
+    # step is exact to rounding (relative ~1e-8 in S), so the linear-implicit trajectory equals
+    # the iterative one converged to 1e-10: measured 2.8e-12 m apart (extrapolation 2) over 10 s,
+    # amplitude 9.2 m. Tolerance 1e-8 m. The iterative coupling needs about 3 passes a step here,
+    # the linear-implicit one correction.
+    args = ["--step", "1e-3", "--extrapolation", str(extrapolation)]
+    iterative, _ = simulate(tmp_path, "iterative", "--algorithm", "iterative", *args)
+    implicit, summary = simulate(tmp_path, "implicit", "--algorithm", "linear-implicit", *args)
+    assert iterative.shape == implicit.shape
+    assert np.abs(implicit[:, 1:] - iterative[:, 1:]).max() < 1e-8
+    steps = int(summary.split(" macro steps")[0].split()[-1])
+    assert f"{steps} iterations" in summary, summary  # one correction per macro step
+
+
+def test_newton_and_reused_sensitivities_agree_with_the_one_step_scheme(tmp_path):
+    # Newton repeats the correction until |r| < 1e-10 of the values: on a linear interface its
+    # second residual is already converged (10 005 corrections in 10 002 steps, measured). With
+    # the sensitivities kept for 50 steps of the same size S is the same matrix up to rounding:
+    # measured 3.2e-11 m from recomputing it every step. Tolerance 1e-8 m for both.
+    args = ["--step", "1e-3", "--extrapolation", "2"]
+    one, _ = simulate(tmp_path, "one", "--algorithm", "linear-implicit", *args)
+    newton, summary = simulate(tmp_path, "newton", "--algorithm", "newton", *args)
+    reused, _ = simulate(tmp_path, "reused", "--algorithm", "linear-implicit", "--sensitivity-interval", "50", *args)
+    assert np.abs(newton[:, 1:] - one[:, 1:]).max() < 1e-8
+    assert np.abs(reused[:, 1:] - one[:, 1:]).max() < 1e-8
+    steps = int(summary.split(" macro steps")[0].split()[-1])
+    corrections = int(summary.split(" iterations")[0].split()[-1])
+    assert steps <= corrections < 1.01 * steps, summary
+
+
+@pytest.fixture(scope="module")
+def stiff():
+    """kc = 1e5 and 1e6 N/m (coupling frequency sqrt(2 kc / m) = 447 and 1414 rad/s)."""
+    return {kc: study("--kc", kc, "--steps", "5e-3,2e-3,1e-3,5e-4") for kc in ["1e5", "1e6"]}
+
+
+def test_stiff_coupling_diverges_explicitly_and_stays_bounded_linear_implicit(stiff):
+    # Measured at H = 1 ms (amplitude of the benchmark 9.2 m, of the fast mode about 0.45 m):
+    # kc = 1e5: Jacobi 2.2e155 / 1.5e23 m, Gauss-Seidel 3.8e52 / 2.0e14 m with extrapolation 0 /
+    # 1; linear-implicit with linear inputs 0.46 m (it damps the unresolved fast mode).
+    # kc = 1e6: every Jacobi and Gauss-Seidel run diverges (inf or > 1e100 m); linear-implicit 1
+    # gives 0.215 m. Bounds: diverged means > 1e3 m, bounded means < 1 m.
+    for algorithm in ["jacobi", "gauss-seidel"]:
+        for k in [0, 1]:
+            assert stiff["1e5"][(algorithm, k, 1e-3)] > 1e3, (algorithm, k)
+        for k in [0, 1, 2]:
+            assert stiff["1e6"][(algorithm, k, 1e-3)] > 1e3, (algorithm, k)
+    assert stiff["1e5"][("linear-implicit", 1, 1e-3)] < 1.0
+    assert stiff["1e6"][("linear-implicit", 1, 1e-3)] < 1.0
+    # kc = 1e5 at every step of 5e-3 ... 5e-4 s (omega H from 2.2 down to 0.22): bounded (measured
+    # 0.62, 0.50, 0.46, 0.45 m) while Gauss-Seidel with linear extrapolation diverges at all
+    # but the smallest (measured inf, 4.7e111, 2.0e14, 15 m).
+    for h in [5e-3, 2e-3, 1e-3, 5e-4]:
+        assert stiff["1e5"][("linear-implicit", 1, h)] < 1.0, h
+    for h in [5e-3, 2e-3, 1e-3]:
+        assert stiff["1e5"][("gauss-seidel", 1, h)] > 1e3, h
+
+
+def test_held_end_values_are_not_enough_for_the_stiff_spring(stiff):
+    # What the stiff case also shows, and why the linear inputs above are the ones to use: with
+    # extrapolation 0 the inputs are held at their end values over the step, and that implicit
+    # scheme (the fixed point the iterative coupling converges to as well) diverges at kc = 1e5,
+    # H = 1 ms (measured 9.9e52 m, as the converged iterative coupling); quadratic inputs do at
+    # H = 1 ms (95 m) but not at 0.5 ms (0.26 m). The stability of the implicit schemes is that
+    # of the input polynomial through the end value, not of the Newton step.
+    assert stiff["1e5"][("linear-implicit", 0, 1e-3)] > 1e3
+    assert stiff["1e5"][("iterative", 0, 1e-3)] > 1e3
+    assert stiff["1e5"][("linear-implicit", 2, 5e-4)] < 1.0
+
+
+def test_stiff_coupling_converges_at_the_expected_order_once_resolved():
+    # kc = 1e5 with omega H = 0.056, 0.028, 0.014: errors (measured) 9.74e-2, 2.45e-2, 6.14e-3 m
+    # with linear inputs and 2.76e-3, 3.43e-4, 4.29e-5 m with quadratic ones: orders 2.0 and 3.0,
+    # as on the soft benchmark. Each observed order within 0.3 of k + 1.
+    errors = study("--kc", "1e5", "--steps", "1.25e-4,6.25e-5,3.125e-5", "--algorithms", "linear-implicit")
+    for k, expected in [(1, 2), (2, 3)]:
+        e = [errors[("linear-implicit", k, h)] for h in [1.25e-4, 6.25e-5, 3.125e-5]]
+        orders = [math.log2(e[0] / e[1]), math.log2(e[1] / e[2])]
+        print(f"kc = 1e5, linear-implicit, extrapolation {k}: errors {e}, orders {orders}")
+        for observed in orders:
+            assert abs(observed - expected) < 0.3, (k, orders)
+
+
+def test_bad_sensitivity_settings_in_the_annotation_are_refused(tmp_path):
+    # sensitivity.<component> names a component and is directional or finite-difference; a
+    # component that does not exist and a bad value are each refused with the reason before any
+    # step. (A component without directional derivatives: tests/python/test_foreign_fmu.py.)
+    ssd = (REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd").read_text()
+    for attribute, reason in [('sensitivity.nobody="directional"', "no component 'nobody'"),
+                              ('sensitivity.a="sometimes"', "not directional or finite-difference")]:
+        path = tmp_path / "oscillator.ssd"
+        path.write_text(ssd.replace('algorithm="gauss-seidel"', f'algorithm="linear-implicit" {attribute}'))
+        for fmu in ["OscillatorA.fmu", "OscillatorB.fmu"]:
+            (tmp_path / fmu).write_bytes((REPO / "target" / "fmu" / fmu).read_bytes())
+        proc = subprocess.run([str(TRIBODYN), "simulate", str(path), "--stop-time", "0.01", "--output",
+                               str(tmp_path / "out.csv")], cwd=REPO, capture_output=True, text=True, timeout=60)
+        assert proc.returncode != 0
+        assert reason in proc.stdout + proc.stderr, proc.stdout + proc.stderr
