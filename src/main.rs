@@ -719,6 +719,36 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         Ok(())
     })?;
     json_line("crank_train_step_us", crank_step, "us");
+
+    // The master's coupling algorithms (issue 7): wall time per macro step on the two-mass
+    // oscillator (two FMUs, three connections, H = 1 ms, quadratic inputs, 2 s per run), median of
+    // 9 runs: Gauss–Seidel (one step per FMU), linear-implicit (predictor, one perturbed step per
+    // coupled input, corrector: 7 FMU steps and the state rollbacks) and linear-implicit with the
+    // sensitivities kept for 10 steps.
+    {
+        use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
+        let system = tribodyn::master::system::System::read(Path::new("fmu/systems/oscillator/oscillator.ssd"))?;
+        let loaded = Loaded::load(&system)?;
+        let record = ["a.x1".to_string()];
+        let per_step = |settings: Settings| -> Result<f64, String> {
+            let mut samples = Vec::new();
+            for _ in 0..9 {
+                let run = cosim::simulate(&system, &loaded, &settings, 0.0, 2.0, &record)?;
+                if let Some(why) = run.stopped {
+                    return Err(why);
+                }
+                samples.push(run.wall_seconds * 1e6 / run.macro_steps as f64);
+            }
+            Ok(median(samples))
+        };
+        let base = Settings { step: 1e-3, extrapolation: 2, ..Settings::default() };
+        let gs = per_step(Settings { algorithm: Algorithm::GaussSeidel, ..base.clone() })?;
+        let li = per_step(Settings { algorithm: Algorithm::LinearImplicit, ..base.clone() })?;
+        let li_reused = per_step(Settings { algorithm: Algorithm::LinearImplicit, sensitivity_interval: 10, ..base.clone() })?;
+        json_line("master_gauss_seidel_macro_step_us", gs, "us");
+        json_line("master_linear_implicit_macro_step_us", li, "us");
+        json_line("master_linear_implicit_reused_sensitivity_macro_step_us", li_reused, "us");
+    }
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }
