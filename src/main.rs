@@ -112,6 +112,9 @@ enum Command {
         /// Algorithms to run, comma separated (default: all but newton).
         #[arg(long, value_delimiter = ',')]
         algorithms: Vec<String>,
+        /// Print the README's Markdown table (a row per algorithm and extrapolation) instead of CSV.
+        #[arg(long)]
+        markdown: bool,
     },
     /// Benchmarks, one JSON object per line.
     Bench {
@@ -164,7 +167,9 @@ fn main() -> ExitCode {
         Command::Demo { fmu_dir, engine, cycles, output } => demo(&fmu_dir.join("JournalBearing.fmu"), &output)
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
-        Command::OscillatorStudy { system, case, kc, steps, algorithms } => oscillator_study(&system, case, kc, &steps, &algorithms),
+        Command::OscillatorStudy { system, case, kc, steps, algorithms, markdown } => {
+            oscillator_study(&system, case, kc, &steps, &algorithms, markdown)
+        }
         Command::Simulate { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot } => {
             let mut options = SimulateOptions { start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval };
             simulate(system, &mut options, &output, &record, plot.as_deref())
@@ -453,8 +458,9 @@ fn crank_demo(fmu_path: &Path, engine: &Path, cycles: usize, out: &Path) -> Resu
 }
 
 /// The two-mass oscillator study. A run that diverges (an FMU refuses a non-finite input, or
-/// the error is not finite) prints `inf` as its error, with the reason on stderr.
-fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algorithms: &[String]) -> Result<(), String> {
+/// the error is not finite) prints `inf` as its error, one whose iteration does not converge at
+/// some step (iterative, newton) `nan` ("n.c." in Markdown), each with the reason on stderr.
+fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algorithms: &[String], markdown: bool) -> Result<(), String> {
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     use tribodyn::master::ssv::ParameterValue;
     use tribodyn::master::verification::TwoMass;
@@ -486,7 +492,34 @@ fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algor
     let steps: &[f64] = if steps.is_empty() { &[2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4] } else { steps };
     let loaded = Loaded::load(&system)?;
     let record = ["a.x1".to_string(), "b.x2".to_string()];
-    println!("algorithm,extrapolation,step,max_error");
+    // One line per run (CSV), or one table row per algorithm and extrapolation (Markdown).
+    let mut row = String::new();
+    if markdown {
+        let header: Vec<String> = steps.iter().map(|h| format!("H = {h:e} s")).collect();
+        println!("| algorithm | extrapolation | {} |", header.join(" | "));
+        println!("|---|---|{}", "---|".repeat(steps.len()));
+    } else {
+        println!("algorithm,extrapolation,step,max_error");
+    }
+    let mut emit = |algorithm: Algorithm, extrapolation: usize, step: f64, error: Result<f64, &str>| {
+        let text = match error {
+            Ok(e) if e.is_finite() => if markdown { format!("{e:.2e}") } else { format!("{e:.6e}") },
+            Err(why) if why.contains("did not converge") => if markdown { "n.c.".into() } else { "nan".into() },
+            _ => "inf".to_string(),
+        };
+        if !markdown {
+            println!("{},{extrapolation},{step:e},{text}", algorithm.name());
+            return;
+        }
+        if row.is_empty() {
+            row = format!("| {} | {extrapolation} |", algorithm.name());
+        }
+        row.push_str(&format!(" {text} |"));
+        if step == *steps.last().expect("steps") {
+            println!("{row}");
+            row.clear();
+        }
+    };
     for &algorithm in &algorithms {
         for extrapolation in 0..=2 {
             for &step in steps {
@@ -495,7 +528,7 @@ fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algor
                     Ok(run) => run,
                     Err(e) if e.contains("not a finite number") || e.contains("not finite") => {
                         eprintln!("{} {extrapolation} {step:e}: {e}", algorithm.name());
-                        println!("{},{extrapolation},{step:e},inf", algorithm.name());
+                        emit(algorithm, extrapolation, step, Err(&e));
                         continue;
                     }
                     Err(e) => return Err(e),
@@ -509,12 +542,10 @@ fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algor
                     })
                     .fold(0.0, f64::max);
                 if let Some(why) = &run.stopped {
-                    eprintln!("{} {extrapolation} {step:e}: diverged, {why}", algorithm.name());
-                    println!("{},{extrapolation},{step:e},inf", algorithm.name());
-                } else if !error.is_finite() {
-                    println!("{},{extrapolation},{step:e},inf", algorithm.name());
+                    eprintln!("{} {extrapolation} {step:e}: stopped, {why}", algorithm.name());
+                    emit(algorithm, extrapolation, step, Err(why));
                 } else {
-                    println!("{},{extrapolation},{step:e},{error:.6e}", algorithm.name());
+                    emit(algorithm, extrapolation, step, Ok(error));
                 }
             }
         }

@@ -96,6 +96,20 @@ def test_stiff_coupling_diverges_explicitly_and_stays_bounded_linear_implicit(st
         assert stiff["1e5"][("gauss-seidel", 1, h)] > 1e3, h
 
 
+def test_newton_solves_the_stiff_interface_where_fixed_point_iteration_cannot(stiff):
+    # The same implicit interface equations, solved two ways: at kc = 1e6, H = 1 ms the
+    # iterative coupling's substitution does not contract (|dY/de| > 1) and stops unconverged
+    # after 20 passes (the study prints nan), while one Newton step with the step sensitivities
+    # solves them (measured 0.215 m). At kc = 1e5, where both solve them (H = 2e-3 ... 5e-4 s,
+    # linear inputs), they agree to 1e-5 relative (printed to 7 digits; measured 4.986336e-1 and
+    # 4.986327e-1 m at 2 ms: the iterative tolerance 1e-10 on a nearly non-contracting map).
+    assert math.isnan(stiff["1e6"][("iterative", 1, 1e-3)])
+    assert stiff["1e6"][("linear-implicit", 1, 1e-3)] < 1.0
+    for h in [2e-3, 1e-3, 5e-4]:
+        a, b = stiff["1e5"][("iterative", 1, h)], stiff["1e5"][("linear-implicit", 1, h)]
+        assert abs(a - b) <= 1e-5 * b, (h, a, b)
+
+
 def test_held_end_values_are_not_enough_for_the_stiff_spring(stiff):
     # What the stiff case also shows, and why the linear inputs above are the ones to use: with
     # extrapolation 0 the inputs are held at their end values over the step, and that implicit
