@@ -35,8 +35,9 @@
 //! difference quotient's rounding), at a cost of one step per FMU, one per coupled input and
 //! one more per FMU, however stiff the coupling: this is what keeps stiff films stable where
 //! Jacobi and Gauss–Seidel diverge. S can be kept for `sensitivity_interval` macro steps of the
-//! same size. The `newton` algorithm repeats the correction with the same S (a simplified
-//! Newton iteration) until |r| is under the tolerance; `linear-implicit` stops after one.
+//! same size. The `newton` algorithm repeats the correction, with S evaluated anew at each
+//! iterate (Newton's method on r), until every |r_k| is under the tolerance times the size of
+//! e_k (or of its input's nominal); `linear-implicit` stops after the first correction.
 
 use super::import::{Fmu, Slave};
 use super::system::System;
@@ -926,18 +927,28 @@ impl<'a> Master<'a> {
             let matrix = tryf!(self.sensitivities(t, h, states, &ends, &y)?);
             self.sensitivity = Some(Sensitivity { step: h, uses: 0, matrix });
         }
-        let lu = {
+        let newton = self.settings.algorithm == Algorithm::Newton;
+        // |r_k| small against the values of link k or its nominal (newton's convergence test).
+        let converged = |links: &[Link], ends: &[f64], y: &[f64], tolerance: f64| {
+            (0..links.len()).all(|k| {
+                let scale = ends[k].abs().max(y[k].abs()).max(links[k].nominal / links[k].factor.abs().max(1e-300));
+                (y[k] - ends[k]).abs() <= tolerance * scale
+            })
+        };
+        let corrections = if newton { self.settings.max_iterations } else { 1 };
+        for pass in 0..corrections {
+            if pass > 0 {
+                if converged(&self.links, &ends, &y, self.settings.tolerance) {
+                    return Ok(Ok(()));
+                }
+                // Newton: the sensitivities at the new iterate (every slave is at its end).
+                let matrix = tryf!(self.sensitivities(t, h, states, &ends, &y)?);
+                self.sensitivity = Some(Sensitivity { step: h, uses: 0, matrix });
+            }
             let s = self.sensitivity.as_mut().expect("set above");
             s.uses += 1;
-            (nalgebra::DMatrix::<f64>::identity(n, n) - &s.matrix).lu()
-        };
-        let corrections = if self.settings.algorithm == Algorithm::Newton { self.settings.max_iterations } else { 1 };
-        for pass in 0..corrections {
+            let lu = (nalgebra::DMatrix::<f64>::identity(n, n) - &s.matrix).lu();
             let residual = nalgebra::DVector::from_iterator(n, y.iter().zip(&ends).map(|(y, e)| y - e));
-            let scale = ends.iter().chain(&y).fold(0.0f64, |m, v| m.max(v.abs()));
-            if pass > 0 && residual.amax() <= self.settings.tolerance * scale.max(1e-300) {
-                return Ok(Ok(()));
-            }
             let step = match lu.solve(&residual) {
                 Some(step) => step,
                 None => return Ok(Err("the interface matrix I − S of the step sensitivities is singular".into())),
@@ -949,12 +960,8 @@ impl<'a> Master<'a> {
             tryf!(self.restore(states));
             y = tryf!(self.respond_all(t, h, &ends)?);
         }
-        if self.settings.algorithm == Algorithm::Newton {
-            let change = y.iter().zip(&ends).map(|(y, e)| (y - e).abs()).fold(0.0, f64::max);
-            let scale = ends.iter().chain(&y).fold(0.0f64, |m, v| m.max(v.abs()));
-            if change > self.settings.tolerance * scale.max(1e-300) {
-                return Ok(Err(format!("the newton coupling did not converge in {} corrections", self.settings.max_iterations)));
-            }
+        if newton && !converged(&self.links, &ends, &y, self.settings.tolerance) {
+            return Ok(Err(format!("the newton coupling did not converge in {} corrections", self.settings.max_iterations)));
         }
         Ok(Ok(()))
     }

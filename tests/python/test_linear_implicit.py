@@ -150,3 +150,141 @@ def test_bad_sensitivity_settings_in_the_annotation_are_refused(tmp_path):
                                str(tmp_path / "out.csv")], cwd=REPO, capture_output=True, text=True, timeout=60)
         assert proc.returncode != 0
         assert reason in proc.stdout + proc.stderr, proc.stdout + proc.stderr
+
+
+# ---------------------------------------------------------------------------------------------
+# A stiff film: a journal (OscillatorB: m = 1 kg on k = 1e6 N/m) that moves in x only, on the
+# short-bearing film of JournalBearing (model 0, c = 25 um, 1800 rpm, stateless: its force is a
+# function of the journal's position and velocity). The squeeze film's damping, about 1e5 N s/m
+# near the centre, makes the coupling stiff: an explicit step is unstable above H ~ 2m/c = 15 us.
+# Started at x = 10 um at rest, the journal creeps back to the centre over ~0.1 s.
+# ---------------------------------------------------------------------------------------------
+
+FILM_SSD = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="film">
+  <ssd:System name="film">
+    <ssd:Elements>
+      <ssd:Component name="journal" source="OscillatorB.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>
+          <ssd:Connector name="coupling_force" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="x2" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="v2" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="film" source="JournalBearing.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>
+          <ssd:Connector name="journal_x" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="journal_vx" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="force_x" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="journal" startConnector="x2" endElement="film" endConnector="journal_x"/>
+      <ssd:Connection startElement="journal" startConnector="v2" endElement="film" endConnector="journal_vx"/>
+      <ssd:Connection startElement="film" startConnector="force_x" endElement="journal" endConnector="coupling_force"/>
+    </ssd:Connections>
+    <ssd:ParameterBindings>
+      <ssd:ParameterBinding>
+        <ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="film">
+            <ssv:Parameters>
+              <ssv:Parameter name="journal.m2"><ssv:Real value="1"/></ssv:Parameter>
+              <ssv:Parameter name="journal.k2"><ssv:Real value="1e6"/></ssv:Parameter>
+              <ssv:Parameter name="journal.x2_start"><ssv:Real value="1e-5"/></ssv:Parameter>
+              <ssv:Parameter name="journal.v2_start"><ssv:Real value="0"/></ssv:Parameter>
+            </ssv:Parameters>
+          </ssv:ParameterSet>
+        </ssd:ParameterValues>
+      </ssd:ParameterBinding>
+    </ssd:ParameterBindings>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.1"/>
+  @ANNOTATION@
+</ssd:SystemStructureDescription>
+"""
+X0 = 1e-5
+
+
+def film_ssd(tmp_path, directional):
+    annotation = ('<ssd:Annotations><ssc:Annotation type="org.tribodyn.master"><tb:Master xmlns:tb="urn:tribodyn" '
+                  'sensitivity.film="directional"/></ssc:Annotation></ssd:Annotations>') if directional else ""
+    path = tmp_path / ("film_dd.ssd" if directional else "film.ssd")
+    path.write_text(FILM_SSD.replace("@ANNOTATION@", annotation))
+    return path
+
+
+def run_film(tmp_path, *args, directional=False):
+    out = tmp_path / "film.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(film_ssd(tmp_path, directional)), "--output", str(out),
+                           "--record", "journal.x2", *args], cwd=REPO, capture_output=True, text=True, timeout=300)
+    return proc, np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)
+
+
+@pytest.fixture(scope="module")
+def film_reference(tmp_path_factory):
+    # Gauss-Seidel with linear inputs at H = 1 us, well inside its stability limit: 100 000 steps.
+    # Measured against the same with held inputs at 2 us: 1.4e-11 m apart at 0.1 s, far below the
+    # 1e-8 m errors checked below.
+    proc, rows = run_film(tmp_path_factory.mktemp("film_ref"), "--algorithm", "gauss-seidel", "--step", "1e-6",
+                          "--extrapolation", "1")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return rows
+
+
+def film_error(rows, reference):
+    return float(np.abs(rows[:, 1] - np.interp(rows[:, 0], reference[:, 0], reference[:, 1])).max())
+
+
+def test_stiff_film_diverges_explicitly_and_converges_linear_implicit(tmp_path, film_reference):
+    # Gauss-Seidel diverges at H = 0.1 ms and 20 us (the film FMU then refuses the journal
+    # position, measured at t = 1.9 ms and 0.5 ms), and the iterative coupling's substitution
+    # cannot even take the first 1 ms step. The linear-implicit coupling with the inputs held at
+    # their end values (extrapolation 0: implicit in the film force) is stable at every H tried
+    # and first order: max errors (measured) 3.46e-7, 2.03e-7, 1.07e-7, 5.51e-8, 2.77e-8 m at
+    # H = 1e-3 ... 6.25e-5 s (x0 = 1e-5 m), orders 0.77, 0.93, 0.95, 0.99. Checked: under 5 % of
+    # x0 at 1 ms, and the last two observed orders within 0.15 of 1.
+    for h in ["1e-4", "2e-5"]:
+        proc, _ = run_film(tmp_path, "--algorithm", "gauss-seidel", "--step", h, "--extrapolation", "0")
+        assert proc.returncode != 0 and "stopped early" in proc.stderr, (h, proc.stdout, proc.stderr)
+    proc, _ = run_film(tmp_path, "--algorithm", "iterative", "--step", "1e-3", "--extrapolation", "0")
+    assert proc.returncode != 0, proc.stdout
+    errors = []
+    for h in ["1e-3", "5e-4", "2.5e-4", "1.25e-4", "6.25e-5"]:
+        proc, rows = run_film(tmp_path, "--algorithm", "linear-implicit", "--step", h, "--extrapolation", "0")
+        assert proc.returncode == 0, (h, proc.stdout, proc.stderr)
+        errors.append(film_error(rows, film_reference))
+    orders = [math.log2(a / b) for a, b in zip(errors, errors[1:])]
+    print(f"stiff film, linear-implicit with held end values: errors {errors}, orders {orders}")
+    assert errors[0] < 0.05 * X0
+    for observed in orders[-2:]:
+        assert abs(observed - 1.0) < 0.15, orders
+
+
+def test_stiff_film_sensitivities_from_directional_derivatives_equal_the_perturbed_steps(tmp_path, film_reference):
+    # The film is stateless, so its step sensitivity is its direct feedthrough: with
+    # sensitivity.film = "directional" the master takes it from fmi2GetDirectionalDerivative (the
+    # short bearing's analytic stiffness and damping) instead of two perturbed steps. The
+    # trajectories agree to 1.9e-13 m (linear-implicit) and 6e-20 m (newton) at H = 1 ms
+    # (measured; x0 = 1e-5 m): tolerance 1e-10 m. Newton converges in about 3 corrections a step
+    # (302 in 100 steps, measured; checked under 5) and is closer to the reference than the
+    # single correction (2.29e-7 against 3.46e-7 m, measured).
+    results = {}
+    for algorithm in ["linear-implicit", "newton"]:
+        for directional in [False, True]:
+            proc, rows = run_film(tmp_path, "--algorithm", algorithm, "--step", "1e-3", "--extrapolation", "0",
+                                  directional=directional)
+            assert proc.returncode == 0, (algorithm, directional, proc.stdout, proc.stderr)
+            results[(algorithm, directional)] = (rows, proc.stdout)
+        fd, dd = results[(algorithm, False)][0], results[(algorithm, True)][0]
+        assert fd.shape == dd.shape
+        assert np.abs(fd[:, 1] - dd[:, 1]).max() < 1e-10, algorithm
+    summary = results[("newton", False)][1]
+    steps = int(summary.split(" macro steps")[0].split()[-1])
+    corrections = int(summary.split(" iterations")[0].split()[-1])
+    assert steps < corrections < 5 * steps, summary
+    newton_error = film_error(results[("newton", False)][0], film_reference)
+    one_step_error = film_error(results[("linear-implicit", False)][0], film_reference)
+    assert newton_error < one_step_error, (newton_error, one_step_error)
