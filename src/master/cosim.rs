@@ -52,7 +52,7 @@ pub enum Algorithm {
     Iterative,
     /// One Newton step on the interface with the FMUs' step sensitivities (module doc).
     LinearImplicit,
-    /// The linear-implicit correction repeated to the tolerance (simplified Newton).
+    /// The linear-implicit correction repeated to the tolerance, S at each iterate (Newton).
     Newton,
 }
 
