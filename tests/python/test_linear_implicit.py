@@ -18,6 +18,7 @@ import pytest
 from conftest import REPO, TRIBODYN
 
 RECORD = ["a.x1", "b.x2"]
+OSCILLATOR_SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
 
 
 def study(*args):
@@ -30,7 +31,7 @@ def study(*args):
 
 def simulate(tmp_path, tag, *args):
     out = tmp_path / f"{tag}.csv"
-    proc = subprocess.run([str(TRIBODYN), "simulate", "--output", str(out), "--record", ",".join(RECORD), *args],
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(OSCILLATOR_SSD), "--output", str(out), "--record", ",".join(RECORD), *args],
                           cwd=REPO, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, f"{args}:\n{proc.stdout}\n{proc.stderr}"
     return np.loadtxt(out, delimiter=",", skiprows=1), proc.stdout
@@ -139,7 +140,7 @@ def test_bad_sensitivity_settings_in_the_annotation_are_refused(tmp_path):
     # sensitivity.<component> names a component and is directional or finite-difference; a
     # component that does not exist and a bad value are each refused with the reason before any
     # step. (A component without directional derivatives: tests/python/test_foreign_fmu.py.)
-    ssd = (REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd").read_text()
+    ssd = OSCILLATOR_SSD.read_text()
     for attribute, reason in [('sensitivity.nobody="directional"', "no component 'nobody'"),
                               ('sensitivity.a="sometimes"', "not directional or finite-difference")]:
         path = tmp_path / "oscillator.ssd"
