@@ -69,7 +69,7 @@ def test_output_interval_samples_the_same_run(tmp_path):
     every = tmp_path / "every.csv"
     sparse = tmp_path / "sparse.csv"
     for out, extra in [(every, []), (sparse, ["--output-interval", "0.1"])]:
-        subprocess.run([str(TRIBODYN), "simulate", "--output", str(out), "--record", "a.x1", *extra],
+        subprocess.run([str(TRIBODYN), "simulate", OSCILLATOR, "--output", str(out), "--record", "a.x1", *extra],
                        cwd=REPO, capture_output=True, text=True, check=True)
     full = {round(float(r[0]), 9): float(r[1]) for r in list(csv.reader(every.open()))[1:]}
     rows = [[float(x) for x in r] for r in list(csv.reader(sparse.open()))[1:]]
