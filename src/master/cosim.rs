@@ -45,6 +45,17 @@ use fmi_sys::fmi2 as sys;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
+/// Inside a step attempt (whose result is Result<Result<T, String>, Discarded>): an error of an
+/// FMU call ends the attempt as Ok(Err(..)); a Discard is passed on with `?` separately.
+macro_rules! tryf {
+    ($e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) => return Ok(Err(e)),
+        }
+    };
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Algorithm {
     Jacobi,
@@ -817,14 +828,6 @@ impl<'a> Master<'a> {
     /// values `ends`, its inputs are set to those end values, and the outputs of the links it
     /// feeds are read (as (link, value)).
     fn respond(&mut self, i: usize, t: f64, h: f64, ends: &[f64]) -> Result<Result<Vec<(usize, f64)>, String>, Discarded> {
-        macro_rules! tryf {
-            ($e:expr) => {
-                match $e {
-                    Ok(v) => v,
-                    Err(e) => return Ok(Err(e)),
-                }
-            };
-        }
         let inputs: Vec<usize> = (0..self.links.len()).filter(|&k| self.links[k].to == i).collect();
         for &k in &inputs {
             tryf!(self.feed_to_end(k, ends[k], t, h));
@@ -854,14 +857,6 @@ impl<'a> Master<'a> {
     /// first, while every slave is at its predicted end), then one perturbed step per coupled
     /// input of every other slave from its saved state.
     fn sensitivities(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], ends: &[f64], y: &[f64]) -> Result<Result<nalgebra::DMatrix<f64>, String>, Discarded> {
-        macro_rules! tryf {
-            ($e:expr) => {
-                match $e {
-                    Ok(v) => v,
-                    Err(e) => return Ok(Err(e)),
-                }
-            };
-        }
         let n = self.links.len();
         let mut s = nalgebra::DMatrix::<f64>::zeros(n, n);
         let readers = |links: &[Link], i: usize| -> Vec<usize> { (0..links.len()).filter(|&k| links[k].from == i).collect() };
@@ -902,14 +897,6 @@ impl<'a> Master<'a> {
     /// The linear-implicit step (and the newton iteration): predict, respond, correct by the
     /// Newton step with the step sensitivities, re-step from the saved states (module doc).
     fn implicit_step(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], run: &mut Run) -> Result<Result<(), String>, Discarded> {
-        macro_rules! tryf {
-            ($e:expr) => {
-                match $e {
-                    Ok(v) => v,
-                    Err(e) => return Ok(Err(e)),
-                }
-            };
-        }
         let n = self.links.len();
         let order = self.settings.extrapolation;
         // e⁰: the history's polynomial of the extrapolation order at t + h.
@@ -967,14 +954,6 @@ impl<'a> Master<'a> {
     }
 
     fn attempt(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], run: &mut Run) -> Result<Result<(), String>, Discarded> {
-        macro_rules! tryf {
-            ($e:expr) => {
-                match $e {
-                    Ok(v) => v,
-                    Err(e) => return Ok(Err(e)),
-                }
-            };
-        }
         match self.settings.algorithm {
             Algorithm::Jacobi => {
                 for k in 0..self.links.len() {

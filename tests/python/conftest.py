@@ -305,3 +305,57 @@ def open_crank_slave(crank_train_fmu, crank_train_md, tmp_path):
     yield factory
     for s in slaves:
         s.free()
+
+
+# ---------------------------------------------------------------------------------------------
+# Small SSP systems for the master's tests, written from a compact description.
+# ---------------------------------------------------------------------------------------------
+
+def ssd_text(name, components, connections, parameters=None, stop_time=None, settings=None):
+    """An SSP 1.0 .ssd document. `components`: {component: (fmu file, {connector: "input" or
+    "output"})}; `connections`: (from component, connector, to component, connector) with an
+    optional (factor, offset) linear transformation appended; `parameters`: {"component.variable":
+    value} bound inline on the system (int → Integer, else Real); `stop_time`: the default
+    experiment's; `settings`: attributes of the master's annotation (org.tribodyn.master). FMU
+    files are found beside the .ssd or in <cwd>/target/fmu."""
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             '<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"'
+             ' xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"'
+             ' xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"'
+             f' version="1.0" name="{name}">',
+             f'  <ssd:System name="{name}">', '    <ssd:Elements>']
+    for component, (source, connectors) in components.items():
+        lines.append(f'      <ssd:Component name="{component}" source="{source}" type="application/x-fmu-sharedlibrary">')
+        lines.append('        <ssd:Connectors>')
+        lines += [f'          <ssd:Connector name="{c}" kind="{kind}"><ssc:Real/></ssd:Connector>'
+                  for c, kind in connectors.items()]
+        lines += ['        </ssd:Connectors>', '      </ssd:Component>']
+    lines += ['    </ssd:Elements>', '    <ssd:Connections>']
+    for connection in connections:
+        start, start_connector, end, end_connector = connection[:4]
+        head = (f'      <ssd:Connection startElement="{start}" startConnector="{start_connector}"'
+                f' endElement="{end}" endConnector="{end_connector}"')
+        if len(connection) > 4:
+            factor, offset = connection[4:]
+            lines += [head + '>', f'        <ssc:LinearTransformation factor="{factor!r}" offset="{offset!r}"/>',
+                      '      </ssd:Connection>']
+        else:
+            lines.append(head + '/>')
+    lines.append('    </ssd:Connections>')
+    if parameters:
+        lines += ['    <ssd:ParameterBindings>', '      <ssd:ParameterBinding>', '        <ssd:ParameterValues>',
+                  f'          <ssv:ParameterSet version="1.0" name="{name}">', '            <ssv:Parameters>']
+        for p, value in parameters.items():
+            kind = "Integer" if isinstance(value, int) and not isinstance(value, bool) else "Real"
+            lines.append(f'              <ssv:Parameter name="{p}"><ssv:{kind} value="{value!r}"/></ssv:Parameter>')
+        lines += ['            </ssv:Parameters>', '          </ssv:ParameterSet>', '        </ssd:ParameterValues>',
+                  '      </ssd:ParameterBinding>', '    </ssd:ParameterBindings>']
+    lines.append('  </ssd:System>')
+    if stop_time is not None:
+        lines.append(f'  <ssd:DefaultExperiment startTime="0" stopTime="{stop_time!r}"/>')
+    if settings:
+        attributes = " ".join(f'{k}="{v}"' for k, v in settings.items())
+        lines.append('  <ssd:Annotations><ssc:Annotation type="org.tribodyn.master">'
+                     f'<tb:Master xmlns:tb="urn:tribodyn" {attributes}/></ssc:Annotation></ssd:Annotations>')
+    lines.append('</ssd:SystemStructureDescription>')
+    return "\n".join(lines) + "\n"

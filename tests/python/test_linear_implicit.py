@@ -15,7 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import REPO, TRIBODYN
+from conftest import REPO, TRIBODYN, ssd_text
 
 RECORD = ["a.x1", "b.x2"]
 OSCILLATOR_SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
@@ -161,59 +161,21 @@ def test_bad_sensitivity_settings_in_the_annotation_are_refused(tmp_path):
 # Started at x = 10 um at rest, the journal creeps back to the centre over ~0.1 s.
 # ---------------------------------------------------------------------------------------------
 
-FILM_SSD = """<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="film">
-  <ssd:System name="film">
-    <ssd:Elements>
-      <ssd:Component name="journal" source="OscillatorB.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="coupling_force" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="x2" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="v2" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-      <ssd:Component name="film" source="JournalBearing.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="journal_x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="journal_vx" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="force_x" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-    </ssd:Elements>
-    <ssd:Connections>
-      <ssd:Connection startElement="journal" startConnector="x2" endElement="film" endConnector="journal_x"/>
-      <ssd:Connection startElement="journal" startConnector="v2" endElement="film" endConnector="journal_vx"/>
-      <ssd:Connection startElement="film" startConnector="force_x" endElement="journal" endConnector="coupling_force"/>
-    </ssd:Connections>
-    <ssd:ParameterBindings>
-      <ssd:ParameterBinding>
-        <ssd:ParameterValues>
-          <ssv:ParameterSet version="1.0" name="film">
-            <ssv:Parameters>
-              <ssv:Parameter name="journal.m2"><ssv:Real value="1"/></ssv:Parameter>
-              <ssv:Parameter name="journal.k2"><ssv:Real value="1e6"/></ssv:Parameter>
-              <ssv:Parameter name="journal.x2_start"><ssv:Real value="1e-5"/></ssv:Parameter>
-              <ssv:Parameter name="journal.v2_start"><ssv:Real value="0"/></ssv:Parameter>
-            </ssv:Parameters>
-          </ssv:ParameterSet>
-        </ssd:ParameterValues>
-      </ssd:ParameterBinding>
-    </ssd:ParameterBindings>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="0.1"/>
-  @ANNOTATION@
-</ssd:SystemStructureDescription>
-"""
+# The journal's position and velocity drive the film; the film's force drives the journal.
+FILM_COMPONENTS = {
+    "journal": ("OscillatorB.fmu", {"coupling_force": "input", "x2": "output", "v2": "output"}),
+    "film": ("JournalBearing.fmu", {"journal_x": "input", "journal_vx": "input", "force_x": "output"}),
+}
+FILM_CONNECTIONS = [("journal", "x2", "film", "journal_x"), ("journal", "v2", "film", "journal_vx"),
+                    ("film", "force_x", "journal", "coupling_force")]
+FILM_PARAMETERS = {"journal.m2": 1.0, "journal.k2": 1e6, "journal.x2_start": 1e-5, "journal.v2_start": 0.0}
 X0 = 1e-5
 
 
 def film_ssd(tmp_path, directional):
-    annotation = ('<ssd:Annotations><ssc:Annotation type="org.tribodyn.master"><tb:Master xmlns:tb="urn:tribodyn" '
-                  'sensitivity.film="directional"/></ssc:Annotation></ssd:Annotations>') if directional else ""
+    settings = {"sensitivity.film": "directional"} if directional else None
     path = tmp_path / ("film_dd.ssd" if directional else "film.ssd")
-    path.write_text(FILM_SSD.replace("@ANNOTATION@", annotation))
+    path.write_text(ssd_text("film", FILM_COMPONENTS, FILM_CONNECTIONS, FILM_PARAMETERS, 0.1, settings))
     return path
 
 
