@@ -36,15 +36,18 @@ def run(system, tmp_path, *args):
     return p, rows
 
 
-def test_discarded_steps_are_retried_smaller(tmp_path):
+@pytest.mark.parametrize("algorithm", ["jacobi", "linear-implicit"])
+def test_discarded_steps_are_retried_smaller(tmp_path, algorithm):
     # b discards steps longer than 0.4 ms; at H = 1 ms every step is retried as halves, then
-    # quarters. The run completes and equals the run at H = 0.25 ms (1e-9 m: same steps).
-    p, rows = run(system_with(tmp_path, max_step=4e-4), tmp_path, "--stop-time", "0.1", "--step", "1e-3", "--algorithm", "jacobi", "--extrapolation", "0")
+    # quarters. The run completes and equals the run at H = 0.25 ms (1e-9 m: same steps). The
+    # linear-implicit coupling meets the discard in its predictor or its perturbed steps and is
+    # retried the same way.
+    p, rows = run(system_with(tmp_path, max_step=4e-4), tmp_path, "--stop-time", "0.1", "--step", "1e-3", "--algorithm", algorithm, "--extrapolation", "0")
     assert p.returncode == 0, p.stderr
     summary = p.stdout
     rejected = int(summary.split(" rejected")[0].rsplit(",", 1)[1])
     assert rejected >= 100, summary
-    q, fine = run(SSD, tmp_path, "--stop-time", "0.1", "--step", "2.5e-4", "--algorithm", "jacobi", "--extrapolation", "0")
+    q, fine = run(SSD, tmp_path, "--stop-time", "0.1", "--step", "2.5e-4", "--algorithm", algorithm, "--extrapolation", "0")
     assert q.returncode == 0, q.stderr
     end, fine_end = rows[-1], fine[-1]
     assert float(end[0]) == pytest.approx(0.1, abs=1e-12)

@@ -21,9 +21,9 @@ def exact(t):
     return (v @ (np.linalg.solve(v, Z0) * np.exp(w * t))).real
 
 
-def run(tolerance, tmp_path):
-    out = tmp_path / f"vs_{tolerance}.csv"
-    p = subprocess.run([str(TRIBODYN), "simulate", OSCILLATOR, "--algorithm", "gauss-seidel", "--extrapolation", "2", "--step", "1e-3",
+def run(tolerance, tmp_path, algorithm="gauss-seidel"):
+    out = tmp_path / f"vs_{algorithm}_{tolerance}.csv"
+    p = subprocess.run([str(TRIBODYN), "simulate", OSCILLATOR, "--algorithm", algorithm, "--extrapolation", "2", "--step", "1e-3",
                         "--step-tolerance", str(tolerance), "--output", str(out), "--record", "a.x1,b.x2"],
                        cwd=REPO, capture_output=True, text=True, check=True)
     rows = [[float(x) for x in r] for r in list(csv.reader(out.open()))[1:]]
@@ -40,6 +40,17 @@ def test_tighter_tolerance_means_smaller_steps_and_error(tmp_path):
     assert fine_error < coarse_error / 10
     assert fine_error < 5e-3
     assert " rejected" in summary
+
+
+def test_the_variable_step_works_with_the_linear_implicit_coupling(tmp_path):
+    # Step doubling from saved states around linear-implicit steps (each with its own perturbed
+    # re-steps). Measured at 1e-7: 2682 steps, 185 rejected, 5.4e-4 m (Gauss-Seidel: 4063 steps,
+    # 1.2e-3 m). Checked: under 2e-3 m, with rejections, in fewer steps than Gauss-Seidel.
+    steps, error, summary = run(1e-7, tmp_path, "linear-implicit")
+    gs_steps, _, _ = run(1e-7, tmp_path)
+    assert error < 2e-3, error
+    assert " 0 rejected" not in summary, summary
+    assert steps < gs_steps, (steps, gs_steps)
 
 
 def max_error(tmp_path, tag, *args, every=1):
