@@ -497,11 +497,17 @@ fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algor
     let loaded = Loaded::load(&system)?;
     let record = ["a.x1".to_string(), "b.x2".to_string()];
     // One line per run (CSV), or one table row per algorithm and extrapolation (Markdown).
-    let mut row = String::new();
+    // The Markdown row ends with the observed order between the two smallest steps,
+    // log(e1/e2)/log(h1/h2), where both errors are below the amplitude of the exact solution
+    // (a diverged run has no order).
+    let amplitude = (0..=10_000)
+        .map(|n| exact.exact(TwoMass::START, n as f64 * 1e-3))
+        .fold(0.0f64, |m, z| m.max(z[0].abs()).max(z[2].abs()));
+    let (mut row, mut last_errors) = (String::new(), Vec::<f64>::new());
     if markdown {
         let header: Vec<String> = steps.iter().map(|h| format!("H = {h:e} s")).collect();
-        println!("| algorithm | extrapolation | {} |", header.join(" | "));
-        println!("|---|---|{}", "---|".repeat(steps.len()));
+        println!("| algorithm | extrapolation | {} | order |", header.join(" | "));
+        println!("|---|---|{}---|", "---|".repeat(steps.len()));
     } else {
         println!("algorithm,extrapolation,step,max_error");
     }
@@ -517,10 +523,19 @@ fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algor
         }
         if row.is_empty() {
             row = format!("| {} | {extrapolation} |", algorithm.name());
+            last_errors.clear();
         }
         row.push_str(&format!(" {text} |"));
+        last_errors.push(error.unwrap_or(f64::INFINITY));
         if step == *steps.last().expect("steps") {
-            println!("{row}");
+            let n = steps.len();
+            let order = match (n >= 2).then(|| (last_errors[n - 2], last_errors[n - 1])) {
+                Some((a, b)) if a < amplitude && b < amplitude && a > 0.0 && b > 0.0 => {
+                    format!("{:.2}", (a / b).ln() / (steps[n - 2] / steps[n - 1]).ln())
+                }
+                _ => "–".to_string(),
+            };
+            println!("{row} {order} |");
             row.clear();
         }
     };

@@ -33,8 +33,12 @@
 //! at the predicted end values: S_kj = f_j ∂y_k/∂u_j. For a linear system Y is affine in e and
 //! the one Newton step lands on the fixed point the iterative coupling converges to (up to the
 //! difference quotient's rounding), at a cost of one step per FMU, one per coupled input and
-//! one more per FMU, however stiff the coupling: this is what keeps stiff films stable where
-//! Jacobi and Gauss–Seidel diverge. S can be kept for `sensitivity_interval` macro steps of the
+//! one more per FMU, however stiff the coupling, where the fixed-point iteration of the
+//! iterative coupling stops contracting. The scheme is then as stable as its input polynomial
+//! through e: inputs held at e (extrapolation 0) are implicit in a stiff force computed by a
+//! stateless FMU (a squeeze film), linear inputs suit a stiffness inside an FMU's own state (the
+//! oscillator's coupling spring); both cases are measured in tests/python/test_linear_implicit.py
+//! and the README. S can be kept for `sensitivity_interval` macro steps of the
 //! same size. The `newton` algorithm repeats the correction, with S evaluated anew at each
 //! iterate (Newton's method on r), until every |r_k| is under the tolerance times the size of
 //! e_k (or of its input's nominal); `linear-implicit` stops after the first correction.
@@ -92,11 +96,6 @@ impl Algorithm {
     /// Whether the algorithm re-steps FMUs from saved states (needs canGetAndSetFMUstate).
     pub fn rolls_back(self) -> bool {
         matches!(self, Algorithm::Iterative | Algorithm::LinearImplicit | Algorithm::Newton)
-    }
-
-    /// Whether the algorithm uses step sensitivities (linear-implicit and newton).
-    pub fn implicit(self) -> bool {
-        matches!(self, Algorithm::LinearImplicit | Algorithm::Newton)
     }
 }
 
@@ -1203,7 +1202,7 @@ mod tests {
         system.settings.insert("sensitivity.bearing".into(), "directional".into());
         let s = Settings::for_system(&system).unwrap();
         assert_eq!((s.algorithm, s.sensitivity_interval, s.directional.clone()), (Algorithm::LinearImplicit, 4, vec!["bearing".to_string()]));
-        assert!(s.algorithm.rolls_back() && s.algorithm.implicit());
+        assert!(s.algorithm.rolls_back() && !Algorithm::GaussSeidel.rolls_back());
         system.settings.insert("sensitivity.bearing".into(), "guess".into());
         assert!(Settings::for_system(&system).unwrap_err().contains("not directional or finite-difference"));
         system.settings.remove("sensitivity.bearing");
