@@ -359,3 +359,26 @@ def ssd_text(name, components, connections, parameters=None, stop_time=None, set
                      f'<tb:Master xmlns:tb="urn:tribodyn" {attributes}/></ssc:Annotation></ssd:Annotations>')
     lines.append('</ssd:SystemStructureDescription>')
     return "\n".join(lines) + "\n"
+
+
+OSCILLATOR_SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
+
+
+def oscillator_with(path, a=None, b=None):
+    """Writes the bundled two-mass oscillator system to `path` (a .ssd; FMUs from target/fmu)
+    with inline parameter values on component a (OscillatorA) and b (OscillatorB)."""
+    text = OSCILLATOR_SSD.read_text()
+    for values, marker in [(a, 'description="Mass 1 with the coupling spring and damper">'),
+                           (b, 'description="Mass 2">')]:
+        if not values:
+            continue
+        assert marker in text
+        parameters = "".join(f'<ssv:Parameter name="{k}"><ssv:Real value="{v!r}"/></ssv:Parameter>'
+                             for k, v in values.items())
+        binding = ('<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>'
+                   '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"'
+                   f' version="1.0" name="values"><ssv:Parameters>{parameters}</ssv:Parameters></ssv:ParameterSet>'
+                   '</ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>')
+        text = text.replace(marker, marker + binding)
+    path.write_text(text)
+    return path

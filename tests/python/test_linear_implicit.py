@@ -15,7 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import REPO, TRIBODYN, ssd_text
+from conftest import REPO, TRIBODYN, oscillator_with, ssd_text
 
 RECORD = ["a.x1", "b.x2"]
 OSCILLATOR_SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
@@ -76,25 +76,62 @@ def stiff():
 
 
 def test_stiff_coupling_diverges_explicitly_and_stays_bounded_linear_implicit(stiff):
-    # Measured at H = 1 ms (amplitude of the benchmark 9.2 m, of the fast mode about 0.45 m):
-    # kc = 1e5: Jacobi 2.2e155 / 1.5e23 m, Gauss-Seidel 3.8e52 / 2.0e14 m with extrapolation 0 /
-    # 1; linear-implicit with linear inputs 0.46 m (it damps the unresolved fast mode).
-    # kc = 1e6: every Jacobi and Gauss-Seidel run diverges (inf or > 1e100 m); linear-implicit 1
-    # gives 0.215 m. Bounds: diverged means > 1e3 m, bounded means < 1 m.
+    # Measured at H = 1 ms (amplitude of the exact solution 0.234 m at kc = 1e5, 0.072 m at 1e6:
+    # the start velocities excite mostly the fast mode): kc = 1e5: Jacobi 2.2e155 / 1.5e23 m,
+    # Gauss-Seidel 3.8e52 / 2.0e14 m with extrapolation 0 / 1; linear-implicit with linear
+    # inputs 0.46 m. kc = 1e6: every Jacobi and Gauss-Seidel run diverges (inf or > 1e100 m);
+    # linear-implicit 1 gives 0.215 m. Diverged means > 1e3 m; bounded (checked at kc = 1e5),
+    # under 3 times the amplitude of the exact solution: the error is the fast mode's phase, and
+    # the energy test below checks that its size is kept, at both stiffnesses.
     for algorithm in ["jacobi", "gauss-seidel"]:
         for k in [0, 1]:
             assert stiff["1e5"][(algorithm, k, 1e-3)] > 1e3, (algorithm, k)
         for k in [0, 1, 2]:
             assert stiff["1e6"][(algorithm, k, 1e-3)] > 1e3, (algorithm, k)
-    assert stiff["1e5"][("linear-implicit", 1, 1e-3)] < 1.0
-    assert stiff["1e6"][("linear-implicit", 1, 1e-3)] < 1.0
+    assert stiff["1e5"][("linear-implicit", 1, 1e-3)] < 3 * 0.234
     # kc = 1e5 at every step of 5e-3 ... 5e-4 s (omega H from 2.2 down to 0.22): bounded (measured
     # 0.62, 0.50, 0.46, 0.45 m) while Gauss-Seidel with linear extrapolation diverges at all
     # but the smallest (measured inf, 4.7e111, 2.0e14, 15 m).
     for h in [5e-3, 2e-3, 1e-3, 5e-4]:
-        assert stiff["1e5"][("linear-implicit", 1, h)] < 1.0, h
+        assert stiff["1e5"][("linear-implicit", 1, h)] < 3 * 0.234, h
     for h in [5e-3, 2e-3, 1e-3]:
         assert stiff["1e5"][("gauss-seidel", 1, h)] > 1e3, h
+
+
+def energy_deviation(tmp_path, kc, algorithm, extrapolation):
+    """Largest |E(t)/E(0) - 1| over 10 s of the oscillator with coupling stiffness kc at
+    H = 1 ms (E = kinetic + potential, 1e4 J at the start; conserved by the exact solution), and
+    whether the run ended normally."""
+    ssd = oscillator_with(tmp_path / f"stiff_{kc:g}.ssd", a={"kc": kc})
+    out = tmp_path / "energy.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(ssd), "--algorithm", algorithm, "--extrapolation",
+                           str(extrapolation), "--step", "1e-3", "--output", str(out), "--record",
+                           "a.x1,a.v1,b.x2,b.v2"], cwd=REPO, capture_output=True, text=True, timeout=300)
+    _, x1, v1, x2, v2 = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2).T
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = 0.5 * (v1**2 + v2**2 + 10.0 * x1**2 + 1000.0 * x2**2 + kc * (x1 - x2) ** 2)
+        deviation = float(np.nanmax(np.abs(e / e[0] - 1.0)))
+    return (deviation if np.isfinite(deviation) else math.inf), proc.returncode == 0
+
+
+def test_stiff_coupling_keeps_its_energy_linear_implicit(tmp_path):
+    # The undamped oscillator conserves its energy. At H = 1 ms the linear-implicit coupling
+    # with linear inputs keeps it within 1.09 % (kc = 1e5) and 15.2 % (kc = 1e6) over 10 s
+    # (measured; newton 1.09 % and 9.7 %): its error above is the fast mode's phase (700 periods
+    # in 10 s), not its size. Tolerances 2 % and 20 %. The explicit schemes either blow up
+    # (Gauss-Seidel with linear inputs at 1e5: energy x 7.8e29; every explicit run at 1e6 stops
+    # on a non-finite value) or, with quadratic inputs at 1e5, dissipate 99.996 % of it
+    # (measured; checked: more than 90 % lost).
+    deviation, ok = energy_deviation(tmp_path, 1e5, "linear-implicit", 1)
+    assert ok and deviation < 0.02, deviation
+    deviation, ok = energy_deviation(tmp_path, 1e6, "linear-implicit", 1)
+    assert ok and deviation < 0.20, deviation
+    assert energy_deviation(tmp_path, 1e5, "gauss-seidel", 1)[0] > 1e3
+    for algorithm in ["gauss-seidel", "jacobi"]:
+        deviation, ok = energy_deviation(tmp_path, 1e5, algorithm, 2)
+        assert ok and deviation > 0.9, (algorithm, deviation)
+        _, ok = energy_deviation(tmp_path, 1e6, algorithm, 2)
+        assert not ok, algorithm
 
 
 def test_newton_solves_the_stiff_interface_where_fixed_point_iteration_cannot(stiff):

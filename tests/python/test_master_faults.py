@@ -7,25 +7,14 @@ import subprocess
 
 import pytest
 
-from conftest import FMU_DIR, REPO, TRIBODYN
+from conftest import FMU_DIR, REPO, TRIBODYN, oscillator_with
 
 SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
 
 
 def system_with(tmp_path, **b_parameters):
     """The bundled oscillator with inline parameter values on component b, FMUs from target/fmu."""
-    values = "".join(f'<ssv:Parameter name="{k}"><ssv:Real value="{v!r}"/></ssv:Parameter>' for k, v in b_parameters.items())
-    binding = (f'<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>'
-               f'<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="b">'
-               f'<ssv:Parameters>{values}</ssv:Parameters></ssv:ParameterSet>'
-               f'</ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>')
-    text = SSD.read_text()
-    marker = 'description="Mass 2">'
-    assert marker in text
-    text = text.replace(marker, marker + binding)
-    path = tmp_path / "oscillator.ssd"
-    path.write_text(text)
-    return path
+    return oscillator_with(tmp_path / "oscillator.ssd", b=b_parameters)
 
 
 def run(system, tmp_path, *args):
