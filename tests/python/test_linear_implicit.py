@@ -173,6 +173,23 @@ def test_stiff_coupling_converges_at_the_expected_order_once_resolved():
             assert abs(observed - expected) < 0.3, (k, orders)
 
 
+def test_the_annotation_selects_the_linear_implicit_coupling(tmp_path):
+    # algorithm="linear-implicit" sensitivity_interval="5" in the SSD's master annotation, no
+    # command-line option: the summary names the scheme, and the run equals the one selected on
+    # the command line (exactly: the same settings).
+    ssd = tmp_path / "oscillator.ssd"
+    ssd.write_text(OSCILLATOR_SSD.read_text().replace('algorithm="gauss-seidel"',
+                                                      'algorithm="linear-implicit" sensitivity_interval="5"'))
+    for fmu in ["OscillatorA.fmu", "OscillatorB.fmu"]:
+        (tmp_path / fmu).write_bytes((REPO / "target" / "fmu" / fmu).read_bytes())
+    out = tmp_path / "annotated.csv"
+    proc = subprocess.run([str(TRIBODYN), "simulate", str(ssd), "--stop-time", "1", "--output", str(out),
+                           "--record", ",".join(RECORD)], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0 and "(linear-implicit, extrapolation 1)" in proc.stdout, proc.stdout + proc.stderr
+    cli, _ = simulate(tmp_path, "cli", "--stop-time", "1", "--algorithm", "linear-implicit", "--sensitivity-interval", "5")
+    np.testing.assert_array_equal(np.loadtxt(out, delimiter=",", skiprows=1), cli)
+
+
 def test_bad_sensitivity_settings_in_the_annotation_are_refused(tmp_path):
     # sensitivity.<component> names a component and is directional or finite-difference; a
     # component that does not exist and a bad value are each refused with the reason before any
