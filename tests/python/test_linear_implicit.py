@@ -305,3 +305,16 @@ def test_stiff_film_sensitivities_from_directional_derivatives_equal_the_perturb
     newton_error = film_error(results[("newton", False)][0], film_reference)
     one_step_error = film_error(results[("linear-implicit", False)][0], film_reference)
     assert newton_error < one_step_error, (newton_error, one_step_error)
+
+
+def test_stiff_film_with_sensitivities_kept_for_twenty_steps(tmp_path, film_reference):
+    # The film is nonlinear, so S changes along the way; kept for 20 steps of 1 ms it still gives
+    # a stable run, max error (measured) 3.80e-7 m against 3.46e-7 m with S every step, the
+    # trajectories 1.3e-7 m apart. Checked: under 1.5 times the every-step error.
+    errors = {}
+    for interval in ["1", "20"]:
+        proc, rows = run_film(tmp_path, "--algorithm", "linear-implicit", "--step", "1e-3", "--extrapolation", "0",
+                              "--sensitivity-interval", interval)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        errors[interval] = film_error(rows, film_reference)
+    assert errors["20"] < 1.5 * errors["1"], errors
