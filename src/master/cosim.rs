@@ -896,7 +896,6 @@ impl<'a> Master<'a> {
     /// The linear-implicit step (and the newton iteration): predict, respond, correct by the
     /// Newton step with the step sensitivities, re-step from the saved states (module doc).
     fn implicit_step(&mut self, t: f64, h: f64, states: &[sys::fmi2FMUstate], run: &mut Run) -> Result<Result<(), String>, Discarded> {
-        let n = self.links.len();
         let order = self.settings.extrapolation;
         // e⁰: the history's polynomial of the extrapolation order at t + h.
         let mut ends: Vec<f64> = self
@@ -933,15 +932,10 @@ impl<'a> Master<'a> {
             }
             let s = self.sensitivity.as_mut().expect("set above");
             s.uses += 1;
-            let lu = (nalgebra::DMatrix::<f64>::identity(n, n) - &s.matrix).lu();
-            let residual = nalgebra::DVector::from_iterator(n, y.iter().zip(&ends).map(|(y, e)| y - e));
-            let step = match lu.solve(&residual) {
-                Some(step) => step,
+            ends = match newton_update(&s.matrix, &ends, &y) {
+                Some(next) => next,
                 None => return Ok(Err("the interface matrix I − S of the step sensitivities is singular".into())),
             };
-            for (e, d) in ends.iter_mut().zip(step.iter()) {
-                *e += d;
-            }
             run.iterations += 1;
             tryf!(self.restore(states));
             y = tryf!(self.respond_all(t, h, &ends)?);
@@ -1100,6 +1094,15 @@ impl<'a> Master<'a> {
 
 struct Discarded(String);
 
+/// One Newton step on r(e) = e − Y(e) with the sensitivities S = ∂Y/∂e (module doc):
+/// e + (I − S)⁻¹ (Y(e) − e); None when I − S is singular.
+fn newton_update(s: &nalgebra::DMatrix<f64>, ends: &[f64], y: &[f64]) -> Option<Vec<f64>> {
+    let n = ends.len();
+    let residual = nalgebra::DVector::from_iterator(n, y.iter().zip(ends).map(|(y, e)| y - e));
+    let step = (nalgebra::DMatrix::<f64>::identity(n, n) - s).lu().solve(&residual)?;
+    Some(ends.iter().zip(step.iter()).map(|(e, d)| e + d).collect())
+}
+
 /// Cycles of connections through outputs that depend directly on inputs: connection j feeds
 /// connection k when k's source output depends on the input j drives. Depth-first search.
 fn algebraic_loops(system: &System, master: &Master) -> Vec<Vec<String>> {
@@ -1178,6 +1181,26 @@ mod tests {
             link.push(*t, *y);
         }
         assert_eq!(link.history.len(), 3, "three points kept");
+    }
+
+    #[test]
+    fn one_newton_update_solves_an_affine_interface() {
+        // Y(e) = A e + b with ‖A‖ > 1 (substitution e ← Y(e) diverges): from any start one update
+        // with S = A lands on the fixed point (I − A)⁻¹ b, checked against the 3 × 3 closed form
+        // solved by hand: A = [[0, 2, 0], [0, 0, 3], [0.5, 0, 0]], b = (1, 1, 1):
+        // e1 = 1 + 2 e2, e2 = 1 + 3 e3, e3 = 1 + 0.5 e1 → e1 = 1 + 2 (1 + 3 (1 + 0.5 e1))
+        // = 9 + 3 e1 → e1 = −4.5, e3 = −1.25, e2 = −2.75. Tolerance 1e-12.
+        let a = nalgebra::DMatrix::from_row_slice(3, 3, &[0.0, 2.0, 0.0, 0.0, 0.0, 3.0, 0.5, 0.0, 0.0]);
+        let map = |e: &[f64]| -> Vec<f64> { (0..3).map(|i| 1.0 + (0..3).map(|j| a[(i, j)] * e[j]).sum::<f64>()).collect() };
+        for start in [[0.0, 0.0, 0.0], [10.0, -3.0, 7.5]] {
+            let next = newton_update(&a, &start, &map(&start)).unwrap();
+            for (x, exact) in next.iter().zip([-4.5, -2.75, -1.25]) {
+                assert!((x - exact).abs() < 1e-12, "{next:?}");
+            }
+        }
+        // I − S singular (S = I): refused, not a NaN step.
+        let identity = nalgebra::DMatrix::<f64>::identity(3, 3);
+        assert!(newton_update(&identity, &[0.0; 3], &[1.0; 3]).is_none());
     }
 
     #[test]
