@@ -63,9 +63,12 @@ enum Command {
         /// Macro step (s).
         #[arg(long)]
         step: Option<f64>,
-        /// jacobi, gauss-seidel or iterative.
+        /// jacobi, gauss-seidel, iterative, linear-implicit or newton.
         #[arg(long)]
         algorithm: Option<String>,
+        /// linear-implicit and newton: compute the step sensitivities every this many macro steps.
+        #[arg(long)]
+        sensitivity_interval: Option<usize>,
         /// Input extrapolation order 0, 1 or 2.
         #[arg(long)]
         extrapolation: Option<usize>,
@@ -104,6 +107,18 @@ enum Command {
         /// Benchmark case: 1 undamped, 2 damped (0.01 N·s/m everywhere).
         #[arg(long, default_value_t = 1)]
         case: u8,
+        /// Coupling spring stiffness kc (N/m) instead of the benchmark's 100 (e.g. 1e5: stiff).
+        #[arg(long)]
+        kc: Option<f64>,
+        /// Macro steps to run (s), comma separated (default 2e-2,1e-2,5e-3,2e-3,1e-3,5e-4).
+        #[arg(long, value_delimiter = ',')]
+        steps: Vec<f64>,
+        /// Algorithms to run, comma separated (default: all but newton).
+        #[arg(long, value_delimiter = ',')]
+        algorithms: Vec<String>,
+        /// Print the README's Markdown table (a row per algorithm and extrapolation) instead of CSV.
+        #[arg(long)]
+        markdown: bool,
     },
     /// The coupling error of the master's algorithms on an engine system, against the in-process
     /// reference: CSV of algorithm, macro step, errors in cycle-mean friction power and minimum
@@ -171,10 +186,12 @@ fn main() -> ExitCode {
         Command::Demo { fmu_dir, engine, cycles, output } => demo(&fmu_dir.join("JournalBearing.fmu"), &output)
             .and_then(|()| crank_demo(&fmu_dir.join("CrankTrain.fmu"), &engine, cycles, &output)),
         Command::Bench { fmu_dir } => bench(&fmu_dir),
-        Command::OscillatorStudy { system, case } => oscillator_study(&system, case),
+        Command::OscillatorStudy { system, case, kc, steps, algorithms, markdown } => {
+            oscillator_study(&system, case, kc, &steps, &algorithms, markdown)
+        }
         Command::EngineStudy { system, reference_step, steps, algorithms } => engine_study(&system, reference_step, &steps, &algorithms),
-        Command::Simulate { system, start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot, report } => {
-            let mut options = SimulateOptions { start_time, stop_time, step, algorithm, extrapolation, step_tolerance, no_exchange, rates, output_interval };
+        Command::Simulate { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot, report } => {
+            let mut options = SimulateOptions { start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval };
             simulate(system, &mut options, &output, &record, plot.as_deref(), report.as_deref())
         }
     };
@@ -460,7 +477,10 @@ fn crank_demo(fmu_path: &Path, engine: &Path, cycles: usize, out: &Path) -> Resu
     Ok(())
 }
 
-fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
+/// The two-mass oscillator study. A run that diverges (an FMU refuses a non-finite input, or
+/// the error is not finite) prints `inf` as its error, one whose iteration does not converge at
+/// some step (iterative, newton) `nan` ("n.c." in Markdown), each with the reason on stderr.
+fn oscillator_study(path: &Path, case: u8, kc: Option<f64>, steps: &[f64], algorithms: &[String], markdown: bool) -> Result<(), String> {
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     use tribodyn::master::ssv::ParameterValue;
     use tribodyn::master::verification::TwoMass;
@@ -468,24 +488,86 @@ fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
         return Err(format!("case {case} is not 1 or 2"));
     }
     let mut system = tribodyn::master::system::System::read(path)?;
-    let exact = TwoMass::case(case);
+    let mut exact = TwoMass::case(case);
     let damping = if case == 2 { 0.01 } else { 0.0 };
+    if let Some(kc) = kc {
+        if !(kc.is_finite() && kc >= 0.0) {
+            return Err(format!("kc = {kc} must be finite and not negative"));
+        }
+        exact.kc = kc;
+    }
     for c in &mut system.components {
         let names: &[&str] = if c.name == "a" { &["c1", "cc"] } else { &["c2"] };
-        c.parameters.retain(|(n, _)| !names.contains(&n.as_str()));
+        c.parameters.retain(|(n, _)| !names.contains(&n.as_str()) && n != "kc");
         c.parameters.extend(names.iter().map(|n| (n.to_string(), ParameterValue::Real(damping))));
+        if c.name == "a" {
+            c.parameters.push(("kc".to_string(), ParameterValue::Real(exact.kc)));
+        }
     }
+    let algorithms: Vec<Algorithm> = if algorithms.is_empty() {
+        vec![Algorithm::Jacobi, Algorithm::GaussSeidel, Algorithm::Iterative, Algorithm::LinearImplicit]
+    } else {
+        algorithms.iter().map(|a| Algorithm::parse(a)).collect::<Result<_, _>>()?
+    };
+    let steps: &[f64] = if steps.is_empty() { &[2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4] } else { steps };
     let loaded = Loaded::load(&system)?;
     let record = ["a.x1".to_string(), "b.x2".to_string()];
-    println!("algorithm,extrapolation,step,max_error");
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel, Algorithm::Iterative] {
-        for extrapolation in 0..=2 {
-            for step in [2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4] {
-                let settings = Settings { algorithm, step, extrapolation, ..Settings::default() };
-                let run = cosim::simulate(&system, &loaded, &settings, 0.0, TwoMass::STOP_TIME, &record)?;
-                if let Some(why) = run.stopped {
-                    return Err(why);
+    // One line per run (CSV), or one table row per algorithm and extrapolation (Markdown).
+    // The Markdown row ends with the observed order between the two smallest steps,
+    // log(e1/e2)/log(h1/h2), where both errors are below the amplitude of the exact solution
+    // (a diverged run has no order).
+    let amplitude = (0..=10_000)
+        .map(|n| exact.exact(TwoMass::START, n as f64 * 1e-3))
+        .fold(0.0f64, |m, z| m.max(z[0].abs()).max(z[2].abs()));
+    let (mut row, mut last_errors) = (String::new(), Vec::<f64>::new());
+    if markdown {
+        let header: Vec<String> = steps.iter().map(|h| format!("H = {h:e} s")).collect();
+        println!("| algorithm | extrapolation | {} | order |", header.join(" | "));
+        println!("|---|---|{}---|", "---|".repeat(steps.len()));
+    } else {
+        println!("algorithm,extrapolation,step,max_error");
+    }
+    let mut emit = |algorithm: Algorithm, extrapolation: usize, step: f64, error: Result<f64, &str>| {
+        let text = match error {
+            Ok(e) if e.is_finite() => if markdown { format!("{e:.2e}") } else { format!("{e:.6e}") },
+            Err(why) if why.contains("did not converge") => if markdown { "n.c.".into() } else { "nan".into() },
+            _ => "inf".to_string(),
+        };
+        if !markdown {
+            println!("{},{extrapolation},{step:e},{text}", algorithm.name());
+            return;
+        }
+        if row.is_empty() {
+            row = format!("| {} | {extrapolation} |", algorithm.name());
+            last_errors.clear();
+        }
+        row.push_str(&format!(" {text} |"));
+        last_errors.push(error.unwrap_or(f64::INFINITY));
+        if step == *steps.last().expect("steps") {
+            let n = steps.len();
+            let order = match (n >= 2).then(|| (last_errors[n - 2], last_errors[n - 1])) {
+                Some((a, b)) if a < amplitude && b < amplitude && a > 0.0 && b > 0.0 => {
+                    format!("{:.2}", (a / b).ln() / (steps[n - 2] / steps[n - 1]).ln())
                 }
+                _ => "–".to_string(),
+            };
+            println!("{row} {order} |");
+            row.clear();
+        }
+    };
+    for &algorithm in &algorithms {
+        for extrapolation in 0..=2 {
+            for &step in steps {
+                let settings = Settings { algorithm, step, extrapolation, ..Settings::default() };
+                let run = match cosim::simulate(&system, &loaded, &settings, 0.0, TwoMass::STOP_TIME, &record) {
+                    Ok(run) => run,
+                    Err(e) if e.contains("not a finite number") || e.contains("not finite") => {
+                        eprintln!("{} {extrapolation} {step:e}: {e}", algorithm.name());
+                        emit(algorithm, extrapolation, step, Err(&e));
+                        continue;
+                    }
+                    Err(e) => return Err(e),
+                };
                 let error = run
                     .rows
                     .iter()
@@ -494,7 +576,12 @@ fn oscillator_study(path: &Path, case: u8) -> Result<(), String> {
                         (r[1] - z[0]).abs().max((r[2] - z[2]).abs())
                     })
                     .fold(0.0, f64::max);
-                println!("{},{extrapolation},{step:e},{error:.6e}", algorithm.name());
+                if let Some(why) = &run.stopped {
+                    eprintln!("{} {extrapolation} {step:e}: stopped, {why}", algorithm.name());
+                    emit(algorithm, extrapolation, step, Err(why));
+                } else {
+                    emit(algorithm, extrapolation, step, Ok(error));
+                }
             }
         }
     }
@@ -507,6 +594,7 @@ struct SimulateOptions {
     stop_time: Option<f64>,
     step: Option<f64>,
     algorithm: Option<String>,
+    sensitivity_interval: Option<usize>,
     extrapolation: Option<usize>,
     step_tolerance: Option<f64>,
     no_exchange: bool,
@@ -518,7 +606,7 @@ struct SimulateOptions {
 const DEFAULT_SYSTEM: &str = "fmu/systems/ricardo_e6.ssd";
 
 fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, record: &[String], plot_path: Option<&Path>, report_dir: Option<&Path>) -> Result<(), String> {
-    let SimulateOptions { start_time, stop_time, step, ref algorithm, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
+    let SimulateOptions { start_time, stop_time, step, ref algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, ref rates, output_interval } = *o;
     let algorithm = algorithm.clone();
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     let bundled = system.is_none();
@@ -533,6 +621,9 @@ fn simulate(system: Option<PathBuf>, o: &mut SimulateOptions, output: &Path, rec
     }
     if let Some(k) = extrapolation {
         settings.extrapolation = k;
+    }
+    if let Some(k) = sensitivity_interval {
+        settings.sensitivity_interval = k;
     }
     if step_tolerance.is_some() {
         settings.step_tolerance = step_tolerance;
@@ -810,6 +901,36 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
             Ok(())
         })?;
         json_line("skirt_loads_us", loads, "us");
+    }
+
+    // The master's coupling algorithms (issue 7): wall time per macro step on the two-mass
+    // oscillator (two FMUs, three connections, H = 1 ms, quadratic inputs, 2 s per run), median of
+    // 9 runs: Gauss–Seidel (one step per FMU), linear-implicit (predictor, one perturbed step per
+    // coupled input, corrector: 7 FMU steps and the state rollbacks) and linear-implicit with the
+    // sensitivities kept for 10 steps.
+    {
+        use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
+        let system = tribodyn::master::system::System::read(Path::new("fmu/systems/oscillator/oscillator.ssd"))?;
+        let loaded = Loaded::load(&system)?;
+        let record = ["a.x1".to_string()];
+        let per_step = |settings: Settings| -> Result<f64, String> {
+            let mut samples = Vec::new();
+            for _ in 0..9 {
+                let run = cosim::simulate(&system, &loaded, &settings, 0.0, 2.0, &record)?;
+                if let Some(why) = run.stopped {
+                    return Err(why);
+                }
+                samples.push(run.wall_seconds * 1e6 / run.macro_steps as f64);
+            }
+            Ok(median(samples))
+        };
+        let base = Settings { step: 1e-3, extrapolation: 2, ..Settings::default() };
+        let gs = per_step(Settings { algorithm: Algorithm::GaussSeidel, ..base.clone() })?;
+        let li = per_step(Settings { algorithm: Algorithm::LinearImplicit, ..base.clone() })?;
+        let li_reused = per_step(Settings { algorithm: Algorithm::LinearImplicit, sensitivity_interval: 10, ..base.clone() })?;
+        json_line("master_gauss_seidel_macro_step_us", gs, "us");
+        json_line("master_linear_implicit_macro_step_us", li, "us");
+        json_line("master_linear_implicit_reused_sensitivity_macro_step_us", li_reused, "us");
     }
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());

@@ -7,25 +7,14 @@ import subprocess
 
 import pytest
 
-from conftest import FMU_DIR, REPO, TRIBODYN
+from conftest import FMU_DIR, REPO, TRIBODYN, oscillator_with
 
 SSD = REPO / "fmu" / "systems" / "oscillator" / "oscillator.ssd"
 
 
 def system_with(tmp_path, **b_parameters):
     """The bundled oscillator with inline parameter values on component b, FMUs from target/fmu."""
-    values = "".join(f'<ssv:Parameter name="{k}"><ssv:Real value="{v!r}"/></ssv:Parameter>' for k, v in b_parameters.items())
-    binding = (f'<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>'
-               f'<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="b">'
-               f'<ssv:Parameters>{values}</ssv:Parameters></ssv:ParameterSet>'
-               f'</ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>')
-    text = SSD.read_text()
-    marker = 'description="Mass 2">'
-    assert marker in text
-    text = text.replace(marker, marker + binding)
-    path = tmp_path / "oscillator.ssd"
-    path.write_text(text)
-    return path
+    return oscillator_with(tmp_path / "oscillator.ssd", b=b_parameters)
 
 
 def run(system, tmp_path, *args):
@@ -36,15 +25,18 @@ def run(system, tmp_path, *args):
     return p, rows
 
 
-def test_discarded_steps_are_retried_smaller(tmp_path):
+@pytest.mark.parametrize("algorithm", ["jacobi", "linear-implicit"])
+def test_discarded_steps_are_retried_smaller(tmp_path, algorithm):
     # b discards steps longer than 0.4 ms; at H = 1 ms every step is retried as halves, then
-    # quarters. The run completes and equals the run at H = 0.25 ms (1e-9 m: same steps).
-    p, rows = run(system_with(tmp_path, max_step=4e-4), tmp_path, "--stop-time", "0.1", "--step", "1e-3", "--algorithm", "jacobi", "--extrapolation", "0")
+    # quarters. The run completes and equals the run at H = 0.25 ms (1e-9 m: same steps). The
+    # linear-implicit coupling meets the discard in its predictor or its perturbed steps and is
+    # retried the same way.
+    p, rows = run(system_with(tmp_path, max_step=4e-4), tmp_path, "--stop-time", "0.1", "--step", "1e-3", "--algorithm", algorithm, "--extrapolation", "0")
     assert p.returncode == 0, p.stderr
     summary = p.stdout
     rejected = int(summary.split(" rejected")[0].rsplit(",", 1)[1])
     assert rejected >= 100, summary
-    q, fine = run(SSD, tmp_path, "--stop-time", "0.1", "--step", "2.5e-4", "--algorithm", "jacobi", "--extrapolation", "0")
+    q, fine = run(SSD, tmp_path, "--stop-time", "0.1", "--step", "2.5e-4", "--algorithm", algorithm, "--extrapolation", "0")
     assert q.returncode == 0, q.stderr
     end, fine_end = rows[-1], fine[-1]
     assert float(end[0]) == pytest.approx(0.1, abs=1e-12)
