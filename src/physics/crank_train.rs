@@ -80,6 +80,10 @@ pub struct Feedback {
     pub bearing_damping: [[f64; 4]; 2],
 }
 
+/// The most internal steps the films' time scales may ask of one `advance`; a caller that needs
+/// more (implausibly stiff coefficients, or a far too long step) should take a shorter step.
+pub const MAX_FILM_STEPS: usize = 10_000;
+
 /// A main journal's position and velocity (main-bearing frame).
 type JournalMotion = ([f64; 2], [f64; 2]);
 
@@ -294,7 +298,7 @@ impl CrankTrain {
     /// and h·√(k/m) ≤ 1 (its stability region reaches 2.78 on the negative real axis and 2.83 on
     /// the imaginary one), m the smallest mass a journal's film moves — half the rotor's mass, or
     /// its transverse inertia over the squared lever from the centre of mass.
-    fn film_steps(&self, f: &Feedback, dt: f64) -> usize {
+    pub fn film_steps(&self, f: &Feedback, dt: f64) -> usize {
         let c = &self.crankshaft;
         if !c.floating {
             return 1;
@@ -308,7 +312,7 @@ impl CrankTrain {
             stiffness = stiffness.max(k[0].abs() + k[1].abs()).max(k[2].abs() + k[3].abs());
         }
         let rate = (damping / mass).max((stiffness / mass).sqrt());
-        if rate.is_finite() && mass > 0.0 { (dt * rate).ceil() as usize } else { 1 }
+        if rate.is_finite() && mass > 0.0 { ((dt * rate).ceil() as usize).clamp(1, MAX_FILM_STEPS) } else { MAX_FILM_STEPS }
     }
 
     /// Advances the state over `dt` with the feedback held, in classical Runge–Kutta steps of at
@@ -586,5 +590,19 @@ mod tests {
             let grown = held.rotor.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             assert!(!(grown < 100.0 * size), "the held force stayed stable ({grown:e}): the test is not stiff enough");
         }
+    }
+
+    /// The internal step count follows the films' time scales (h·c/m ≤ 1, h·√(k/m) ≤ 1) and is
+    /// capped: none without coefficients, c/m·dt with them, the cap for absurd ones.
+    #[test]
+    fn film_steps_follow_the_film_and_are_capped() {
+        let e = engine(SpeedMode::Prescribed, 0.0, true);
+        let mut f = Feedback::default();
+        assert_eq!(e.film_steps(&f, 1e-4), 1);
+        // m = min(100/2, 1.5/0.16²) = 50 kg: c = 2e6 N·s/m gives c/m = 4e4 /s, 4 steps in 100 µs.
+        f.bearing_damping = [[2e6, 0.0, 0.0, 2e6]; 2];
+        assert_eq!(e.film_steps(&f, 1e-4), 4);
+        f.bearing_damping = [[1e15, 0.0, 0.0, 1e15]; 2];
+        assert_eq!(e.film_steps(&f, 1e-4), MAX_FILM_STEPS);
     }
 }

@@ -6,7 +6,7 @@
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
 use tribodyn::fmus::crank_train::{self as parameters, PARAMETERS};
-use tribodyn::physics::crank_train::{CrankState, CrankTrain, Feedback};
+use tribodyn::physics::crank_train::{CrankState, CrankTrain, Feedback, MAX_FILM_STEPS};
 
 /// Real value references: the parameters' (shared), then the ports in table order.
 pub mod vr {
@@ -247,7 +247,13 @@ impl Model for CrankTrainModel {
     }
 
     fn do_step(&mut self, v: &mut Values, time: f64, step: f64) -> Result<(), ModelError> {
-        self.train.advance(&mut self.state, &feedback(v), step);
+        let f = feedback(v);
+        if self.train.film_steps(&f, step) >= MAX_FILM_STEPS {
+            return Err(ModelError::Discard(format!(
+                "at t = {time}: the main-bearing coefficients (stiffness/damping inputs) need {MAX_FILM_STEPS} or more internal steps over a step of {step} s; take a shorter step"
+            )));
+        }
+        self.train.advance(&mut self.state, &f, step);
         if !self.state.speed.is_finite() || !self.state.angle.is_finite() {
             return Err(ModelError::Error(format!("the crank train diverged at t = {}", time + step)));
         }
