@@ -10,5 +10,6 @@ pub mod journal_orbit;
 pub mod lubricant;
 pub mod oscillator;
 pub mod reynolds;
+pub mod ring;
 pub mod short_bearing;
 pub mod skirt;
