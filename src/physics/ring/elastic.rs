@@ -126,7 +126,7 @@ mod tests {
                 }
                 s * h / 3.0
             };
-            let moment = |phi: f64| simpson(&|psi: f64| q * r * r * (psi - phi).sin(), phi.abs(), PI, 200);
+            let moment = |phi: f64| simpson(&|psi: f64| q * r * r * (psi - phi.abs()).sin(), phi.abs(), PI, 200);
             let delta_per_q = simpson(&|phi: f64| moment(phi) * r * (1.0 + phi.cos()) * r, -PI, PI, 400) / (e * ring.second_moment());
             let p_numerical = ring.gap_closure / delta_per_q / b;
             let rel = (ring.pressure() - p_numerical).abs() / p_numerical;

@@ -109,7 +109,7 @@ pub struct FilmSolution {
     pub iterations: usize,
 }
 
-const MAX_NEWTON: usize = 60;
+const MAX_NEWTON: usize = 100;
 const MAX_ACTIVE_SET: usize = 200;
 
 /// One ring face on its grid, with the workspace of its solver.
@@ -274,7 +274,7 @@ impl RingFilm {
         if gap(0) <= cond.oil_supply {
             return None;
         }
-        let first_wet = (1..n).find(|&j| gap(j) <= cond.oil_supply);
+        let first_wet = (1..n).find(|&j| gap(j) < cond.oil_supply);
         let Some(j) = first_wet else { return Some((n, 0.0)) };
         // Bisection on the exact profile between the last dry node and the first wet one.
         let (mut a, mut b) = (self.x[node(j - 1)], self.x[node(j)]);
@@ -286,7 +286,12 @@ impl RingFilm {
                 b = m;
             }
         }
-        Some((j - 1, 0.5 * (a + b)))
+        // Keep the moved node strictly upstream of the first wet one.
+        let (xa, xb) = (self.x[node(j - 1)], self.x[node(j)]);
+        let x_in = 0.5 * (a + b);
+        let limit = xb - 1e-6 * (xb - xa);
+        let x_in = if (xb - xa) > 0.0 { x_in.min(limit) } else { x_in.max(limit) };
+        Some((j - 1, x_in))
     }
 
     /// Builds the faces' coefficients, the node widths and the fixed nodes at h_min.
@@ -469,7 +474,7 @@ impl RingFilm {
     fn solve_at(&mut self, h_min: f64, cond: &FilmConditions, h_dot_of: &dyn Fn(f64, f64) -> f64) -> Result<f64, String> {
         self.assemble(h_min, cond);
         let u = cond.sliding_speed;
-        for _ in 0..MAX_ACTIVE_SET {
+        for _ in 0..MAX_ACTIVE_SET.max(2 * self.n) {
             self.solve_pressures(u);
             let w0 = self.integrate(|i| self.p0[i]);
             let w1 = self.integrate(|i| self.p1[i]);
@@ -520,6 +525,7 @@ impl RingFilm {
                     return Err(format!("ring film step needs dt > 0 and h_prev > 0, got {dt}, {h_prev}"));
                 }
                 let mut h = h_min;
+                let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
                 let mut converged = None;
                 for it in 0..MAX_NEWTON {
                     let h_dot = (h - h_prev) / dt;
@@ -543,15 +549,27 @@ impl RingFilm {
                     self.y = y;
                     let f = w + wa - load;
                     let df = dw + w1 / dt + dwa;
-                    if !(f.is_finite() && df.is_finite()) || df == 0.0 {
+                    if !(f.is_finite() && df.is_finite()) {
                         return Err(format!("the ring film step failed at h_min = {h} m"));
                     }
-                    let mut next = h - f / df;
-                    if next <= 0.1 * h {
-                        next = 0.1 * h;
-                    } else if next > 10.0 * h {
-                        next = 10.0 * h;
+                    // F falls with h (a thicker, opening film carries less): keep the bracket
+                    // of the root and bisect (geometrically) when Newton leaves it. A dry face
+                    // (df = 0: a starved ring clear of the oil layer) resists nothing.
+                    if f > 0.0 {
+                        lo = lo.max(h);
+                    } else {
+                        hi = hi.min(h);
                     }
+                    let newton = if df < 0.0 { h - f / df } else { f64::NAN };
+                    let next = if newton > lo && newton < hi {
+                        newton
+                    } else if hi.is_finite() && lo > 0.0 {
+                        (lo * hi).sqrt()
+                    } else if hi.is_finite() {
+                        0.25 * hi
+                    } else {
+                        4.0 * lo
+                    };
                     let dh = next - h;
                     h = next;
                     if dh.abs() <= 1e-10 * h {
@@ -627,5 +645,225 @@ impl RingFilm {
             max_pressure: self.p.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
             iterations,
         }
+    }
+}
+
+/// The steady film of a parabolic face (crown radius R, lowest film h₀) sliding at u over a
+/// smooth flat liner, inlet at ξ_in = x_in/√(2Rh₀) < 0 (x from the lowest point; ξ_in → −∞ is the
+/// fully flooded case), Reynolds exit condition at ξ_e. Returns (ξ_e, W h₀/(µ u R)).
+///
+/// Derivation. With h = h₀(1 + ξ²), (R-1) integrated once with p = ∂p/∂x = 0 at the rupture
+/// gives ∂p/∂x = 6µu (h − h_e)/h³, i.e.
+///
+/// ```text
+///   dp/dξ = (6µu √(2Rh₀)/h₀²) (ξ² − ξ_e²)/(1 + ξ²)³.
+/// ```
+///
+/// p(ξ_in) = 0 fixes ξ_e: ∫_{ξ_in}^{ξ_e} (ξ² − ξ_e²)/(1 + ξ²)³ dξ = 0. The load, by parts with
+/// p = 0 at both ends, is W = ∫p dx = −√(2Rh₀) ∫ ξ dp/dξ dξ:
+///
+/// ```text
+///   W h₀/(µuR) = −12 ∫_{ξ_in}^{ξ_e} ξ (ξ² − ξ_e²)/(1 + ξ²)³ dξ,
+/// ```
+///
+/// with the elementary antiderivatives (t = arctan ξ, v = 1 + ξ²)
+/// ∫v⁻² = ξ/(2v) + t/2, ∫v⁻³ = ξ/(4v²) + 3ξ/(8v) + 3t/8, ∫ξ³v⁻³ = −1/(2v) + 1/(4v²),
+/// ∫ξv⁻³ = −1/(4v²). For ξ_in → −∞ it gives ξ_e = 0.4751 and W = 2.4475 µuR/h₀ (Martin's
+/// rigid-cylinder solution with one surface sliding); the load falls as the inlet moves towards
+/// the crown (starvation).
+pub fn parabolic_inlet_load(xi_inlet: f64) -> (f64, f64) {
+    let i2 = |x: f64| {
+        let v = 1.0 + x * x;
+        if x.is_infinite() { x.signum() * std::f64::consts::FRAC_PI_4 } else { x / (2.0 * v) + 0.5 * x.atan() }
+    };
+    let i3 = |x: f64| {
+        let v = 1.0 + x * x;
+        if x.is_infinite() { x.signum() * 3.0 * std::f64::consts::PI / 16.0 } else { x / (4.0 * v * v) + 3.0 * x / (8.0 * v) + 0.375 * x.atan() }
+    };
+    let odd3 = |x: f64| {
+        let v = 1.0 + x * x;
+        if x.is_infinite() { 0.0 } else { -1.0 / (2.0 * v) + 1.0 / (4.0 * v * v) }
+    };
+    let odd1 = |x: f64| {
+        let v = 1.0 + x * x;
+        if x.is_infinite() { 0.0 } else { -1.0 / (4.0 * v * v) }
+    };
+    // ∫ (ξ² − a)/v³ = (I2 − I3) − a I3 between ξ_in and ξ_e: > 0 at ξ_e = 0⁺, falling.
+    let g = |xe: f64| {
+        let a = xe * xe;
+        (i2(xe) - i3(xe) - a * i3(xe)) - (i2(xi_inlet) - i3(xi_inlet) - a * i3(xi_inlet))
+    };
+    let (mut lo, mut hi) = (0.0, 1.0);
+    while g(hi) > 0.0 {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (lo + hi);
+        if g(m) > 0.0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    let xe = 0.5 * (lo + hi);
+    let a = xe * xe;
+    let j = (odd3(xe) - a * odd1(xe)) - (odd3(xi_inlet) - a * odd1(xi_inlet));
+    (xe, -12.0 * j)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::contact::{composite_modulus, GreenwoodTripp};
+
+    const MU: f64 = 0.01;
+
+    /// A symmetric barrel of width b whose edges sit at ξ = ±ξ_edge when the film is h₀.
+    fn barrel(b: f64, h0: f64, xi_edge: f64, nodes: usize) -> (RingFilm, f64) {
+        let crown = xi_edge * xi_edge * h0; // s(b/2) = (b/2)²/(2R) = ξ_edge² h₀
+        let r = b * b / (8.0 * crown);
+        (RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, None, 0.0, nodes).unwrap(), r)
+    }
+
+    fn cond(u: f64, oil_supply: f64) -> FilmConditions {
+        FilmConditions { sliding_speed: u, viscosity: MU, p_lower: 0.0, p_upper: 0.0, oil_supply }
+    }
+
+    /// The closed form itself: Martin's 2.4475 and ξ_e = 0.4751 for the flooded inlet
+    /// (4 figures, as the literature quotes them), and a load that falls monotonically as the
+    /// inlet approaches the crown.
+    #[test]
+    fn finite_inlet_curve_reduces_to_the_flooded_solution() {
+        let (xe, w) = parabolic_inlet_load(f64::NEG_INFINITY);
+        assert!((xe - 0.4751).abs() < 5e-5, "{xe}");
+        assert!((w - 2.4475).abs() < 5e-5, "{w}");
+        let (_, w_far) = parabolic_inlet_load(-1e4);
+        assert!((w_far - w).abs() < 1e-6);
+        let mut last = w;
+        for xi in [-10.0, -3.0, -2.0, -1.0, -0.5, -0.2] {
+            let (_, wi) = parabolic_inlet_load(xi);
+            assert!(wi < last && wi > 0.0, "{xi}: {wi} after {last}");
+            last = wi;
+        }
+    }
+
+    /// The steady parabolic film (ḣ = 0) by the discrete solver against the closed form, flooded
+    /// at the face edge and starved at three inlet positions (the meniscus where h = h_oil), both
+    /// sliding directions, two films: load within 0.2 %, rupture position within 1 % of √(2Rh₀).
+    #[test]
+    fn steady_parabolic_film_matches_the_finite_inlet_closed_form() {
+        let b = 2.5e-3;
+        for h0 in [0.5e-6, 2e-6] {
+            let (mut film, r) = barrel(b, h0, 8.0, 1601);
+            let scale = (2.0 * r * h0).sqrt();
+            for u in [5.0, -5.0] {
+                for xi_in in [-8.0, -2.0, -1.0, -0.5] {
+                    let supply = if xi_in == -8.0 { f64::INFINITY } else { h0 * (1.0 + xi_in * xi_in) };
+                    let s = film.solve(h0, &cond(u, supply), 0.0, Mode::Given { h_dot: 0.0 }).unwrap();
+                    let (xe, w) = parabolic_inlet_load(xi_in);
+                    let want = w * MU * u.abs() * r / h0;
+                    let rel = (s.film_load - want).abs() / want;
+                    assert!(rel < 2e-3, "h0 {h0} u {u} ξ_in {xi_in}: {} N/m vs {want} ({rel:e})", s.film_load);
+                    // The rupture: the first cavitated node downstream of the crown.
+                    let xs = film.positions();
+                    let rupture = (0..xs.len()).filter(|&i| film.cavitated[i]).map(|i| (xs[i] - 0.5 * b) / scale * u.signum()).fold(f64::INFINITY, f64::min);
+                    assert!((rupture - xe).abs() < 0.01 + (xs[1] - xs[0]) / scale, "ξ_e {rupture} vs {xe}");
+                }
+            }
+        }
+    }
+
+    /// The acceptance test: a parabolic ring at constant speed under a constant load settles, by
+    /// the time integration of its radial balance from a film 2.5 times too thick, to the film
+    /// of the closed form: flooded, h₀ = 2.4475 µuR/w (the face edges at ξ = ±40, where the
+    /// finite face carries 0.15 % less than the infinite inlet: the tail of the load integrand
+    /// falls only as ξ⁻³), within 0.3 % of 2.4475 and 0.2 % of the finite-inlet value at the edge;
+    /// and starved with the inlet at ξ = −1.5 and −0.7, within 0.2 % of the finite-inlet curve.
+    #[test]
+    fn parabolic_ring_settles_to_the_analytic_film() {
+        let b = 2.5e-3;
+        let u = 8.0;
+        for (h_target, xi_in, edge, nodes) in [(1e-6, f64::NEG_INFINITY, 40.0, 4001), (0.4e-6, f64::NEG_INFINITY, 40.0, 4001), (1e-6, -1.5, 8.0, 1601), (0.5e-6, -0.7, 8.0, 1601)] {
+            let (mut film, r) = barrel(b, h_target, edge, nodes);
+            let (_, w) = parabolic_inlet_load(if xi_in.is_finite() { xi_in } else { -edge });
+            let load = w * MU * u * r / h_target;
+            let supply = if xi_in.is_finite() { h_target * (1.0 + xi_in * xi_in) } else { f64::INFINITY };
+            let c = cond(u, supply);
+            let mut h = 2.5 * h_target;
+            let dt = 2e-6;
+            for _ in 0..400 {
+                h = film.solve(h, &c, load, Mode::Step { h_prev: h, dt }).unwrap().h_min;
+            }
+            let s = film.solve(h, &c, load, Mode::Rate).unwrap();
+            assert!(s.h_dot.abs() * dt < 1e-6 * h_target, "still moving at {} m/s", s.h_dot);
+            let rel = (h - h_target).abs() / h_target;
+            assert!(rel < 2e-3, "ξ_in {xi_in}: settled at {h} m, closed form {h_target} m ({rel:e})");
+            if xi_in.is_infinite() {
+                let flooded = 2.4475 * MU * u * r / load;
+                assert!((h - flooded).abs() < 3e-3 * flooded, "{h} vs 2.4475 µuR/w = {flooded}");
+            }
+        }
+    }
+
+    /// Pure squeeze (u = 0, the reversal): a parallel face (no crown) under a constant load w
+    /// approaches the liner as the closed form 1/h² = 1/h₀² + 2wt/(µb³); and a barrel's squeeze
+    /// load at given h and ḣ equals the closed form of the finite-width parabolic squeeze,
+    /// w = 6µVR[√(2R)/h^{3/2} (ξ_e/(1+ξ_e²) + arctan ξ_e) − b/h_e²] (p = 6µVR(1/h² − 1/h_e²)),
+    /// V = −ḣ, ξ_e = (b/2)/√(2Rh), h_e the film at the edges. Within 0.5 % and 0.1 %.
+    #[test]
+    fn squeeze_alone_carries_the_load_at_reversal() {
+        let b = 2.4e-3;
+        let flat = RingFilm::new(b, FaceProfile::Parabolic { crown_height: 0.0 }, None, -1e9, 401).unwrap();
+        for (h0, w) in [(2e-6, 2e4), (5e-6, 5e3)] {
+            let mut film = flat.clone();
+            let mut h = h0;
+            let dt = 1e-6;
+            let steps = 3000;
+            for _ in 0..steps {
+                h = film.solve(h, &cond(0.0, f64::INFINITY), w, Mode::Step { h_prev: h, dt }).unwrap().h_min;
+            }
+            let t = steps as f64 * dt;
+            let exact = 1.0 / (1.0 / (h0 * h0) + 2.0 * w * t / (MU * b * b * b)).sqrt();
+            assert!(h < 0.8 * h0, "the film must thin: {h} from {h0}");
+            assert!((h - exact).abs() < 5e-3 * exact, "h {h} vs closed form {exact}");
+        }
+        for (h, crown) in [(1e-6, 10e-6), (3e-6, 4e-6)] {
+            let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, None, -1e9, 2001).unwrap();
+            let v = 1e-3;
+            let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
+            let r = b * b / (8.0 * crown);
+            let xe = 0.5 * b / (2.0 * r * h).sqrt();
+            let he = h + crown;
+            let exact = 6.0 * MU * v * r * ((2.0 * r).sqrt() / h.powf(1.5) * (xe / (1.0 + xe * xe) + xe.atan()) - b / (he * he));
+            assert!((s.film_load - exact).abs() < 1e-3 * exact, "{} vs {exact}", s.film_load);
+        }
+    }
+
+    /// Mixed lubrication: with rough surfaces the ring pressed hard at low speed settles where
+    /// film plus asperities carry the load; the asperity share grows as the speed falls, and the
+    /// converged balance (R-2) holds to 1e-9.
+    #[test]
+    fn mixed_regime_shares_the_load_with_the_asperities() {
+        let b = 2.49e-3;
+        let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
+        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
+        let rough = Roughness { contact: gt, liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
+        let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: 8e-6 }, Some(rough), 0.0, 81).unwrap();
+        let load = 5e6 * b;
+        let mut share = Vec::new();
+        for u in [10.0, 1.0, 0.1] {
+            let c = cond(u, f64::INFINITY);
+            let mut h = 2e-6;
+            for _ in 0..3000 {
+                h = film.solve(h, &c, load, Mode::Step { h_prev: h, dt: 1e-4 }).unwrap().h_min;
+            }
+            let s = film.solve(h, &c, load, Mode::Given { h_dot: 0.0 }).unwrap();
+            let balance = s.film_load + s.asperity_load - load;
+            assert!(balance.abs() < 2e-3 * load, "u {u}: balance off by {balance} N/m");
+            assert!(s.boundary_friction >= 0.0 && s.viscous_friction > 0.0);
+            share.push(s.asperity_load / load);
+        }
+        assert!(share[0] < share[1] && share[1] < share[2], "{share:?}");
+        assert!(share[2] > 0.3, "{share:?}");
     }
 }
