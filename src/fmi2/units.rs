@@ -68,6 +68,11 @@ pub static UNITS: &[UnitDef] = &[
         base: b(0, 0, -1, 0, 1),
         display: &[d("rpm", 30.0 / std::f64::consts::PI)],
     },
+    // Ring pack: gas volumes, leakage areas, blow-by flow, gas constant.
+    UnitDef { name: "m2", base: b(0, 2, 0, 0, 0), display: &[d("mm2", 1e6)] },
+    UnitDef { name: "m3", base: b(0, 3, 0, 0, 0), display: &[d("cm3", 1e6)] },
+    UnitDef { name: "kg/s", base: b(1, 0, -1, 0, 0), display: &[d("g/s", 1e3)] },
+    UnitDef { name: "J/(kg.K)", base: b(0, 2, -2, -1, 0), display: &[] },
 ];
 
 pub fn find(name: &str) -> Option<&'static UnitDef> {

@@ -427,29 +427,37 @@ impl RingFilm {
     }
 
     /// Net outflow capacity of node i at pressure p and squeeze rate ḣ (the complementarity
-    /// multiplier: ≥ 0 where the film may rupture).
-    fn multiplier(&self, i: usize, u: f64, h_dot: f64) -> f64 {
+    /// multiplier: ≥ 0 where the film may rupture), and the size of its terms (for the rounding
+    /// tolerance of the sign test).
+    fn multiplier(&self, i: usize, u: f64, h_dot: f64) -> (f64, f64) {
         let p = &self.p;
-        self.c[i] * (p[i] - p[i + 1]) + self.c[i - 1] * (p[i] - p[i - 1]) + 0.5 * u * (self.hc[i] - self.hc[i - 1]) + self.w[i] * self.sq[i] * h_dot
+        let terms = [
+            self.c[i] * (p[i] - p[i + 1]),
+            self.c[i - 1] * (p[i] - p[i - 1]),
+            0.5 * u * (self.hc[i] - self.hc[i - 1]),
+            self.w[i] * self.sq[i] * h_dot,
+        ];
+        (terms.iter().sum(), terms.iter().map(|t| t.abs()).sum())
     }
 
-    /// Updates the active set from the current p; true when it changed.
+    /// Updates the active set from the current p; true when it changed. A node changes only
+    /// when its test fails by more than rounding (1e-10 of the terms), so ties cannot cycle.
     fn update_active_set(&mut self, u: f64, h_dot: f64) -> bool {
         let mut changed = false;
         let pc = self.cavitation_pressure;
+        let p_scale = pc.abs() + self.p.iter().fold(0.0f64, |m, p| m.max(p.abs()));
         for i in 1..self.n - 1 {
             if self.dry[i] {
-                if self.cavitated[i] {
-                    self.cavitated[i] = false;
-                }
+                self.cavitated[i] = false;
                 continue;
             }
             if self.cavitated[i] {
-                if self.multiplier(i, u, h_dot) < 0.0 {
+                let (lambda, scale) = self.multiplier(i, u, h_dot);
+                if lambda < -1e-10 * scale {
                     self.cavitated[i] = false;
                     changed = true;
                 }
-            } else if self.p[i] < pc {
+            } else if self.p[i] < pc - 1e-10 * p_scale {
                 self.cavitated[i] = true;
                 changed = true;
             }
