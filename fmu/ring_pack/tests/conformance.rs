@@ -38,7 +38,7 @@ fn impossible_parameters_and_inputs_are_refused() {
         ("ring1_free_gap_angle", 1e-4, "free gap"),
         ("ring2_thickness", 0.04, "does not fit the bore"),
         ("initial_film", 0.0, "initial film"),
-        ("interring_fraction1", 1.5, "fractions"),
+        ("interring_fraction1", 1.5, "above its maximum"),
     ] {
         let i = Instance::new(lib, &format!("bad_{name}"));
         assert_eq!(i.setup(), OK);
