@@ -674,6 +674,37 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
         Ok(())
     })?;
     json_line("crank_train_step_us", crank_step, "us");
+
+    // RingPack (the ring-pack part): one 0.1° communication step of the default three-ring pack
+    // (research_diesel_rings.ssv) at 3500 rpm — set the 3 inputs, fmi2DoStep, get the friction —
+    // fed with one cycle of the research Diesel CrankTrain's piston kinematics and pressure.
+    let diesel = tribodyn::master::ssv::ParameterSet::read(Path::new("fmu/systems/research_diesel.ssv"))?;
+    let mut diesel_crank = Slave::instantiate(&crank, "bench_diesel_crank")?;
+    diesel_crank.apply(&diesel)?;
+    diesel_crank.initialize(0.0)?;
+    let drive = value_refs(&crank, &["piston_position", "piston_velocity", "cylinder_pressure"])?;
+    let h_ring = 0.1f64.to_radians() / 366.51914291880917;
+    let mut cycle = vec![[0.0; 3]; 7200];
+    for (n, row) in cycle.iter_mut().enumerate() {
+        diesel_crank.do_step(n as f64 * h_ring, h_ring)?;
+        diesel_crank.get_real(&drive, row)?;
+    }
+    let rings = Fmu::load(&fmu_dir.join("RingPack.fmu"))?;
+    let ring_set = tribodyn::master::ssv::ParameterSet::read(Path::new("fmu/systems/research_diesel_rings.ssv"))?;
+    let mut pack = Slave::instantiate(&rings, "bench_rings")?;
+    pack.apply(&ring_set)?;
+    pack.initialize(0.0)?;
+    let ring_inputs = value_refs(&rings, &["piston_position", "piston_velocity", "cylinder_pressure"])?;
+    let ring_friction = value_refs(&rings, &["friction_force"])?;
+    let mut f = [0.0];
+    let ring_step = time_us(9, 7200, |i| {
+        pack.set_real(&ring_inputs, &cycle[i % 7200])?;
+        pack.do_step(i as f64 * h_ring, h_ring)?;
+        pack.get_real(&ring_friction, &mut f)?;
+        sink += f[0];
+        Ok(())
+    })?;
+    json_line("ring_step_us", ring_step, "us");
     if !sink.is_finite() {
         return Err("benchmark produced a non-finite force".into());
     }

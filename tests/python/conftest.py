@@ -305,3 +305,21 @@ def open_crank_slave(crank_train_fmu, crank_train_md, tmp_path):
     yield factory
     for s in slaves:
         s.free()
+
+
+# ---------------------------------------------------------------------------------------------
+# RingPack: the FMU, its DESIGN.md ports and its bundled parameter set.
+# ---------------------------------------------------------------------------------------------
+
+RING_PACK_FMU = FMU_DIR / "RingPack.fmu"
+RING_INPUTS = ["piston_position", "piston_velocity", "cylinder_pressure"]
+RING_OUTPUTS = (["friction_force", "power_loss"]
+                + [f"ring{n}_{q}" for n in (1, 2, 3) for q in ("friction_force", "min_film", "asperity_force")]
+                + ["interring_pressure1", "interring_pressure2"])
+
+
+@pytest.fixture(scope="session")
+def ring_pack_fmu():
+    if not RING_PACK_FMU.is_file():
+        pytest.fail(f"{RING_PACK_FMU} does not exist: run scripts/build-fmus first")
+    return RING_PACK_FMU
