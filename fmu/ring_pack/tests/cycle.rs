@@ -1,38 +1,62 @@
 //! The research Diesel ring pack (the FMU's defaults) over firing cycles at 3500 rpm, driven
-//! step by step by the CrankTrain model with the research Diesel set (fmu/systems/
-//! research_diesel.ssv), through the physics the two FMUs call.
+//! step by step by the CrankTrain binary (loaded through its C API, as an importer does) with the
+//! research Diesel set fmu/systems/research_diesel.ssv, through the physics RingPack calls.
 
 use ring_pack::ring_pack;
 use std::path::Path;
-use tribodyn::fmi2::{Context, Model, Values};
-use tribodyn::master::ssv::ParameterSet;
+use tribodyn::fmi2::{Model, Values};
+use tribodyn::master::conformance::{build_and_load, Instance, OK};
+use tribodyn::master::ssv::{ParameterSet, ParameterValue};
 use tribodyn::physics::ring::{PackInputs, PackOutputs};
 
 fn defaults() -> Values {
     Values::from_table(<ring_pack::RingPackModel as Model>::info().variables)
 }
 
-/// (cycle angle, inputs) every 0.1° over `cycles` cycles of the CrankTrain research Diesel set.
+/// (cycle angle in degrees, inputs) every 0.1° over `cycles` cycles of the CrankTrain research
+/// Diesel set, and the step.
 fn crank_drive(cycles: usize) -> (Vec<f64>, Vec<PackInputs>, f64) {
-    let info = <crank_train::CrankTrainModel as Model>::info();
-    let mut v = Values::from_table(info.variables);
-    let set = ParameterSet::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/research_diesel.ssv")).unwrap();
-    set.apply(info, &mut v).unwrap();
-    let mut crank = crank_train::CrankTrainModel::new(&v, &Context { resources: None }).unwrap();
-    crank.evaluate(&mut v, 0.0).unwrap();
-    let omega = v.real(crank_train::vr::INITIAL_SPEED);
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let xml = std::fs::read_to_string(here.join("../../modelDescription/CrankTrain.xml")).unwrap();
+    let lib = build_and_load(&here.join("../crank_train"), "crank_train", &xml);
+    let set = ParameterSet::read(&here.join("../systems/research_diesel.ssv")).unwrap();
+    let crank = Instance::new(&lib, "diesel_crank");
+    assert_eq!(crank.setup(), OK);
+    assert_eq!(crank.enter(), OK);
+    let mut omega = 0.0;
+    for p in &set.parameters {
+        match &p.value {
+            ParameterValue::Real(x) => {
+                assert_eq!(crank.set(&[lib.vr(&p.name)], &[*x]), OK);
+                if p.name == "initial_speed" {
+                    omega = *x;
+                }
+            }
+            ParameterValue::Integer(k) => assert_eq!(crank.set_integer(lib.vr(&p.name), *k), OK),
+            _ => {} // the pressure table name: the set uses the single-zone model
+        }
+    }
+    assert_eq!(crank.exit(), OK);
+    let outputs: Vec<u32> = ["cycle_angle", "piston_position", "piston_velocity", "cylinder_pressure"].iter().map(|n| lib.vr(n)).collect();
     let dt = 0.1f64.to_radians() / omega;
     let (mut angle, mut inputs) = (Vec::new(), Vec::new());
     for n in 0..cycles * 7200 {
-        crank.do_step(&mut v, n as f64 * dt, dt).unwrap();
-        angle.push(v.real(crank_train::vr::CYCLE_ANGLE).to_degrees());
-        inputs.push(PackInputs {
-            piston_position: v.real(crank_train::vr::PISTON_POSITION),
-            piston_velocity: v.real(crank_train::vr::PISTON_VELOCITY),
-            cylinder_pressure: v.real(crank_train::vr::CYLINDER_PRESSURE),
-        });
+        assert_eq!(crank.step(n as f64 * dt, dt), OK);
+        let (status, v) = crank.get(&outputs);
+        assert_eq!(status, OK);
+        angle.push(v[0].to_degrees());
+        inputs.push(PackInputs { piston_position: v[1], piston_velocity: v[2], cylinder_pressure: v[3] });
     }
     (angle, inputs, dt)
+}
+
+/// The bundled set fmu/systems/research_diesel_rings.ssv is the FMU's defaults.
+#[test]
+fn the_bundled_set_is_the_default() {
+    let info = <ring_pack::RingPackModel as Model>::info();
+    let mut v = defaults();
+    ParameterSet::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/research_diesel_rings.ssv")).unwrap().apply(info, &mut v).unwrap();
+    assert_eq!(v, defaults());
 }
 
 /// Degrees from firing TDC (cycle angle 0 ≡ 720).
@@ -81,5 +105,39 @@ fn research_diesel_cycle_has_its_top_ring_friction_peak_at_firing_tdc() {
             let r = &out[k].rings[0];
             assert!(r.min_film > 0.05e-6 && r.film_force + r.asperity_force > 0.0, "reversal at {:.1} deg: {r:?}", angle[k]);
         }
+    }
+}
+
+/// Timing and solver effort over one cycle (run with --ignored --nocapture in release).
+#[test]
+#[ignore]
+fn cycle_timing() {
+    let (_, inputs, dt) = crank_drive(2);
+    let mut pack = ring_pack(&defaults()).unwrap();
+    let start = std::time::Instant::now();
+    for i in &inputs {
+        pack.step(i, dt).unwrap();
+    }
+    println!("{:.2} us per step", start.elapsed().as_secs_f64() * 1e6 / inputs.len() as f64);
+}
+
+/// Cycle figures against the grid (run with --ignored --nocapture in release).
+#[test]
+#[ignore]
+fn grid_study() {
+    let (_, inputs, dt) = crank_drive(2);
+    for nodes in [15, 21, 31, 61, 121] {
+        let mut v = defaults();
+        v.integers[ring_pack::ivr::N_NODES as usize] = nodes;
+        let mut pack = ring_pack(&v).unwrap();
+        let start = std::time::Instant::now();
+        let out: Vec<PackOutputs> = inputs.iter().map(|i| pack.step(i, dt).unwrap()).collect();
+        let us = start.elapsed().as_secs_f64() * 1e6 / inputs.len() as f64;
+        let second = &out[7200..];
+        let power = second.iter().map(|o| o.power_loss).sum::<f64>() / 7200.0;
+        let f1 = second.iter().map(|o| o.rings[0].friction_force.abs()).fold(0.0, f64::max);
+        let h1 = second.iter().map(|o| o.rings[0].min_film).fold(f64::INFINITY, f64::min);
+        let a1 = second.iter().map(|o| o.rings[0].asperity_force).fold(0.0, f64::max);
+        println!("n {nodes}: {us:.1} us/step, mean power {power:.2} W, top |F| max {f1:.3} N, min film {:.4} um, asperity max {a1:.2} N", h1 * 1e6);
     }
 }

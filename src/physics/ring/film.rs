@@ -112,6 +112,53 @@ pub struct FilmSolution {
 const MAX_NEWTON: usize = 100;
 const MAX_ACTIVE_SET: usize = 200;
 
+/// The Patir–Cheng and mean-gap functions of H = h/σ (universal in H), tabulated once per
+/// process on a fine uniform grid and interpolated linearly, with the slope of the interpolant
+/// (so Newton's derivative is the exact derivative of what is evaluated). Past the table the
+/// functions themselves are called. The spacing ΔH = 0.002 keeps the interpolation error below
+/// ΔH²/8·max|f''| ≈ 1.5e-7 (relative to the smooth-surface values 1). The contact area's F₂
+/// (for the boundary friction only) is tabulated too: A_a/A = (A_a/A at 0)·F₂(H)/F₂(0), its
+/// interpolation error below 1e-4 relative where F₂ > 1e-12.
+struct FactorTable {
+    /// Rows (h̄_T/σ, φ_x, Φ_s, φ_f, φ_fs, φ_fp, F₂) at H = k ΔH.
+    rows: Vec<[f64; 7]>,
+}
+
+const TABLE_SPACING: f64 = 0.002;
+const TABLE_END: f64 = 64.0;
+
+fn factor_table() -> &'static FactorTable {
+    static TABLE: std::sync::OnceLock<FactorTable> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let n = (TABLE_END / TABLE_SPACING).round() as usize + 1;
+        let rows = (0..n)
+            .map(|k| {
+                let h = k as f64 * TABLE_SPACING;
+                let s = contact::shear_stress_factors(h);
+                [contact::expected_gap(h, 1.0), contact::pressure_flow_factor(h), contact::shear_flow_factor(h), s.phi_f, s.phi_fs, s.phi_fp, contact::f_2(h)]
+            })
+            .collect();
+        FactorTable { rows }
+    })
+}
+
+impl FactorTable {
+    /// The two rows around H and the fraction between them; `None` past the table.
+    fn around(&self, big_h: f64) -> Option<(&[f64; 7], &[f64; 7], f64)> {
+        let x = big_h.max(0.0) * (1.0 / TABLE_SPACING);
+        let k = x as usize;
+        if k + 1 >= self.rows.len() {
+            return None;
+        }
+        Some((&self.rows[k], &self.rows[k + 1], x - k as f64))
+    }
+
+    /// Column c at H: (value, d/dH); `None` past the table.
+    fn at(&self, c: usize, big_h: f64) -> Option<(f64, f64)> {
+        self.around(big_h).map(|(a, b, t)| (a[c] + t * (b[c] - a[c]), (b[c] - a[c]) * (1.0 / TABLE_SPACING)))
+    }
+}
+
 /// One ring face on its grid, with the workspace of its solver.
 #[derive(Clone, Debug)]
 pub struct RingFilm {
@@ -142,6 +189,8 @@ pub struct RingFilm {
     r: Vec<f64>,
     y: Vec<f64>,
     diag: Vec<f64>,
+    /// `w` holds the widths of the fixed grid (no meniscus node moved).
+    uniform_widths: bool,
 }
 
 impl RingFilm {
@@ -196,6 +245,7 @@ impl RingFilm {
             r: zeros.clone(),
             y: zeros.clone(),
             diag: zeros,
+            uniform_widths: false,
         })
     }
 
@@ -232,16 +282,41 @@ impl RingFilm {
             None => (h, 1.0, 0.0, 0.0),
             Some(r) => {
                 let sigma = r.contact.sigma;
-                let d = 1e-4 * sigma;
-                let ht = contact::expected_gap(h, sigma);
-                let slope = (contact::expected_gap(h + d, sigma) - contact::expected_gap(h - d, sigma)) / (2.0 * d);
+                let big_h = h / sigma;
+                let table = factor_table();
+                // Past the table h̄_T = h to rounding (h̄_T − h = σF₁(H), F₁(64) < 1e-890).
+                let (e, de) = table.at(0, big_h).unwrap_or((big_h, 1.0));
                 let k = 2.0 * r.liner_share - 1.0;
-                if k == 0.0 {
-                    (ht, slope, 0.0, 0.0)
+                let (shear, dshear) = if k == 0.0 {
+                    (0.0, 0.0)
                 } else {
-                    let f = |g: f64| k * sigma * contact::shear_flow_factor(g / sigma);
-                    (ht, slope, f(h), (f(h + d) - f(h - d)) / (2.0 * d))
-                }
+                    let (f, df) = table.at(2, big_h).unwrap_or_else(|| (contact::shear_flow_factor(big_h), -0.25 * contact::shear_flow_factor(big_h)));
+                    (k * sigma * f, k * df)
+                };
+                (sigma * e, de, shear, dshear)
+            }
+        }
+    }
+
+    /// Both of the above with one table look-up: (φ_x h³, its slope, h̄_T, slope, σφ_s, slope).
+    fn face_terms(&self, h: f64) -> (f64, f64, f64, f64, f64, f64) {
+        let Some(r) = &self.roughness else { return (h * h * h, 3.0 * h * h, h, 1.0, 0.0, 0.0) };
+        let sigma = r.contact.sigma;
+        let big_h = h / sigma;
+        let k = 2.0 * r.liner_share - 1.0;
+        match factor_table().around(big_h) {
+            Some((a, b, t)) if k == 0.0 => {
+                let inv = 1.0 / TABLE_SPACING;
+                let e = a[0] + t * (b[0] - a[0]);
+                let phi = a[1] + t * (b[1] - a[1]);
+                let dphi = (b[1] - a[1]) * inv / sigma;
+                let h2 = h * h;
+                (phi * h2 * h, dphi * h2 * h + 3.0 * phi * h2, sigma * e, (b[0] - a[0]) * inv, 0.0, 0.0)
+            }
+            _ => {
+                let (c, dc) = self.conductance(h);
+                let (ht, dht, sh, dsh) = self.flow_gap(h);
+                (c, dc, ht, dht, sh, dsh)
             }
         }
     }
@@ -253,10 +328,21 @@ impl RingFilm {
             Some(r) => {
                 let sigma = r.contact.sigma;
                 let big_h = h / sigma;
-                let phi = contact::pressure_flow_factor(big_h);
-                // dφ_x/dH = 0.504 e^{−0.56 H} above the fits' floor H = 0.5, 0 below.
-                let dphi = if big_h > 0.5 { 0.504 * (-0.56 * big_h).exp() / sigma } else { 0.0 };
-                (phi * h * h * h, dphi * h * h * h + 3.0 * phi * h * h)
+                // dφ_x/dH = 0.504 e^{−0.56 H} past the table.
+                let (phi, dphi) = factor_table().at(1, big_h).unwrap_or_else(|| (contact::pressure_flow_factor(big_h), 0.504 * (-0.56 * big_h).exp()));
+                (phi * h * h * h, dphi / sigma * h * h * h + 3.0 * phi * h * h)
+            }
+        }
+    }
+
+    /// The shear-stress factors (φ_f, φ_fs, φ_fp) at H.
+    fn stress_factors(big_h: f64) -> (f64, f64, f64) {
+        let t = factor_table();
+        match (t.at(3, big_h), t.at(4, big_h), t.at(5, big_h)) {
+            (Some(a), Some(b), Some(c)) => (a.0, b.0, c.0),
+            _ => {
+                let s = contact::shear_stress_factors(big_h);
+                (s.phi_f, s.phi_fs, s.phi_fp)
             }
         }
     }
@@ -333,18 +419,23 @@ impl RingFilm {
             let dx = self.xs[f + 1] - self.xs[f];
             let s = if moved_face == Some(f) { self.profile.height(0.5 * (self.xs[f] + self.xs[f + 1]), self.width) } else { self.s_face[f] };
             let h = h_min + s;
-            let (k, dk) = self.conductance(h);
-            let (ht, dht, shear, dshear) = self.flow_gap(h);
+            let (k, dk, ht, dht, shear, dshear) = self.face_terms(h);
             self.hf[f] = h;
             self.c[f] = k / (12.0 * mu * dx);
             self.dc[f] = dk / (12.0 * mu * dx);
             self.hc[f] = ht + shear;
             self.dhc[f] = dht + dshear;
         }
+        if moved_face.is_some() || !self.uniform_widths {
+            for i in 0..n {
+                let left = if i == 0 { self.xs[0] } else { 0.5 * (self.xs[i - 1] + self.xs[i]) };
+                let right = if i == n - 1 { self.xs[n - 1] } else { 0.5 * (self.xs[i] + self.xs[i + 1]) };
+                self.w[i] = right - left;
+            }
+            // Widths of a moved grid are rebuilt next time; those of the fixed grid are kept.
+            self.uniform_widths = moved_face.is_none();
+        }
         for i in 0..n {
-            let left = if i == 0 { self.xs[0] } else { 0.5 * (self.xs[i - 1] + self.xs[i]) };
-            let right = if i == n - 1 { self.xs[n - 1] } else { 0.5 * (self.xs[i] + self.xs[i + 1]) };
-            self.w[i] = right - left;
             self.sq[i] = self.flow_gap(h_min + self.node_profile(i)).1;
         }
     }
@@ -465,16 +556,25 @@ impl RingFilm {
         changed
     }
 
-    /// Asperity load and its h-derivative per unit circumference at h_min.
+    /// Asperity load and its h-derivative per unit circumference at h_min. Nodes with
+    /// λ = h/σ > 12 are left out: there F_{5/2} < 2e-35, so p_a < 1e-27 Pa for any real
+    /// K E', far below the rounding of the film pressure.
     fn asperity(&self, h_min: f64) -> (f64, f64) {
-        match &self.roughness {
-            None => (0.0, 0.0),
-            Some(r) => {
-                let pa = |i: usize| r.contact.pressure(h_min + self.node_profile(i));
-                let dpa = |i: usize| r.contact.pressure_derivative(h_min + self.node_profile(i));
-                (self.integrate(pa), self.integrate(dpa))
+        let Some(r) = &self.roughness else { return (0.0, 0.0) };
+        let cutoff = 12.0 * r.contact.sigma;
+        let (mut load, mut slope) = (0.0, 0.0);
+        let mut prev: Option<(f64, f64, f64)> = None;
+        for i in 0..self.n {
+            let h = h_min + self.node_profile(i);
+            let (pa, dpa) = if h > cutoff { (0.0, 0.0) } else { (r.contact.pressure(h), r.contact.pressure_derivative(h)) };
+            if let Some((x0, p0, d0)) = prev {
+                let dx = self.xs[i] - x0;
+                load += 0.5 * (p0 + pa) * dx;
+                slope += 0.5 * (d0 + dpa) * dx;
             }
+            prev = Some((self.xs[i], pa, dpa));
         }
+        (load, slope)
     }
 
     /// Solves the film at h_min with the active set iterated to consistency; ḣ from `h_dot_of`
@@ -518,15 +618,15 @@ impl RingFilm {
             return Err(format!("ring minimum film must be finite and > 0, got {h_min}"));
         }
         let u = cond.sliding_speed;
-        let (h, h_dot, iterations) = match mode {
+        let (h, h_dot, asperity_load, iterations) = match mode {
             Mode::Given { h_dot } => {
                 self.solve_at(h_min, cond, &|_, _| h_dot)?;
-                (h_min, h_dot, 0)
+                (h_min, h_dot, self.asperity(h_min).0, 0)
             }
             Mode::Rate => {
                 let (wa, _) = self.asperity(h_min);
                 let h_dot = self.solve_at(h_min, cond, &|w0, w1| (load - wa - w0) / w1)?;
-                (h_min, h_dot, 0)
+                (h_min, h_dot, wa, 0)
             }
             Mode::Step { h_prev, dt } => {
                 if !(dt.is_finite() && dt > 0.0) || !(h_prev.is_finite() && h_prev > 0.0) {
@@ -535,10 +635,12 @@ impl RingFilm {
                 let mut h = h_min;
                 let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
                 let mut converged = None;
+                let mut asperity_load = 0.0;
                 for it in 0..MAX_NEWTON {
                     let h_dot = (h - h_prev) / dt;
                     self.solve_at(h, cond, &|_, _| h_dot)?;
                     let (wa, dwa) = self.asperity(h);
+                    asperity_load = wa;
                     let w = self.integrate(|i| self.p[i]);
                     let w1 = self.integrate(|i| self.p1[i]);
                     // ∂W/∂h at fixed ḣ: M⁻¹ of (∂b/∂h − ∂M/∂h p) on the free rows.
@@ -578,30 +680,28 @@ impl RingFilm {
                     } else {
                         4.0 * lo
                     };
-                    let dh = next - h;
-                    h = next;
-                    if dh.abs() <= 1e-10 * h {
+                    // Converged when the update is below 1e-8 of the film: the film just solved
+                    // (at h, not the updated one) is then the step's result, consistent with h.
+                    if (next - h).abs() <= 1e-8 * h {
                         converged = Some(it + 1);
                         break;
                     }
+                    h = next;
                 }
                 let Some(it) = converged else {
                     return Err(format!("the ring film step did not converge (h_min = {h} m, dt = {dt} s)"));
                 };
-                let h_dot = (h - h_prev) / dt;
-                self.solve_at(h, cond, &|_, _| h_dot)?;
-                (h, h_dot, it)
+                (h, (h - h_prev) / dt, asperity_load, it)
             }
         };
-        Ok(self.results(h, h_dot, cond, iterations))
+        Ok(self.results(h, h_dot, asperity_load, cond, iterations))
     }
 
     /// Loads and friction of the solved film.
-    fn results(&self, h_min: f64, h_dot: f64, cond: &FilmConditions, iterations: usize) -> FilmSolution {
+    fn results(&self, h_min: f64, h_dot: f64, asperity_load: f64, cond: &FilmConditions, iterations: usize) -> FilmSolution {
         let u = cond.sliding_speed;
         let mu = cond.viscosity;
         let film_load = self.integrate(|i| self.p[i]);
-        let (asperity_load, _) = self.asperity(h_min);
         let (k_fs, sigma) = match &self.roughness {
             Some(r) => (2.0 * r.liner_share - 1.0, r.contact.sigma),
             None => (0.0, f64::INFINITY),
@@ -611,8 +711,8 @@ impl RingFilm {
         let n = self.n;
         let mut viscous = 0.0;
         let mut full_flux: Option<f64> = None;
-        let order: Box<dyn Iterator<Item = usize>> = if u >= 0.0 { Box::new(0..n - 1) } else { Box::new((0..n - 1).rev()) };
-        for f in order {
+        for j in 0..n - 1 {
+            let f = if u >= 0.0 { j } else { n - 2 - j };
             if self.dry[f] && self.dry[f + 1] {
                 continue;
             }
@@ -628,8 +728,7 @@ impl RingFilm {
                 1.0
             };
             let (phi_f, phi_fs, phi_fp) = if sigma.is_finite() {
-                let s = contact::shear_stress_factors(h / sigma);
-                (s.phi_f, s.phi_fs, s.phi_fp)
+                Self::stress_factors(h / sigma)
             } else {
                 (1.0, 0.0, 1.0)
             };
@@ -638,7 +737,18 @@ impl RingFilm {
         }
         let boundary = match &self.roughness {
             Some(r) if u != 0.0 => {
-                let area = self.integrate(|i| r.contact.area_fraction(h_min + self.node_profile(i)));
+                // The same cut-off as the asperity load: F₂(12) < 1e-33.
+                let cutoff = 12.0 * r.contact.sigma;
+                let table = factor_table();
+                let scale = r.contact.area_fraction(0.0) / contact::f_2(0.0);
+                let area = self.integrate(|i| {
+                    let h = h_min + self.node_profile(i);
+                    if h > cutoff {
+                        0.0
+                    } else {
+                        scale * table.at(6, h / r.contact.sigma).map_or_else(|| contact::f_2(h / r.contact.sigma), |v| v.0)
+                    }
+                });
                 u.signum() * (r.boundary_shear_strength * area + r.boundary_friction_coefficient * asperity_load)
             }
             _ => 0.0,
@@ -873,5 +983,61 @@ mod tests {
         }
         assert!(share[0] < share[1] && share[1] < share[2], "{share:?}");
         assert!(share[2] > 0.3, "{share:?}");
+    }
+}
+
+#[cfg(test)]
+mod timing {
+    use super::*;
+    use crate::physics::contact::{composite_modulus, GreenwoodTripp};
+
+    /// One implicit step of a rough 31-node ring film in mid-stroke (run in release with
+    /// --ignored --nocapture).
+    #[test]
+    #[ignore]
+    fn film_step_timing() {
+        let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
+        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
+        let rough = Roughness { contact: gt, liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
+        let mut film = RingFilm::new(2.49e-3, FaceProfile::Parabolic { crown_height: 10e-6 }, Some(rough), 1e5, 31).unwrap();
+        let mut h = 1e-6;
+        let n = 200_000;
+        let start = std::time::Instant::now();
+        let mut its = 0;
+        for k in 0..n {
+            let u = 10.0 * (k as f64 * 1e-3).sin();
+            let c = FilmConditions { sliding_speed: u, viscosity: 0.01, p_lower: 1e5, p_upper: 3e5, oil_supply: f64::INFINITY };
+            let s = film.solve(h, &c, 2e6 * 2.49e-3, Mode::Step { h_prev: h, dt: 5e-6 }).unwrap();
+            h = s.h_min;
+            its += s.iterations;
+        }
+        println!("{:.3} us per step, {:.2} Newton iterations", start.elapsed().as_secs_f64() * 1e6 / n as f64, its as f64 / n as f64);
+        let c = FilmConditions { sliding_speed: 10.0, viscosity: 0.01, p_lower: 1e5, p_upper: 3e5, oil_supply: f64::INFINITY };
+        let start = std::time::Instant::now();
+        let mut sink = 0.0;
+        for _ in 0..n {
+            sink += film.solve(h, &c, 0.0, Mode::Given { h_dot: 0.0 }).unwrap().film_load;
+        }
+        println!("{:.3} us per given solve ({sink})", start.elapsed().as_secs_f64() * 1e6 / n as f64);
+        let start = std::time::Instant::now();
+        for _ in 0..n {
+            film.assemble(h, &c);
+        }
+        println!("{:.3} us per assembly", start.elapsed().as_secs_f64() * 1e6 / n as f64);
+        let start = std::time::Instant::now();
+        for _ in 0..n {
+            film.solve_pressures(10.0);
+        }
+        println!("{:.3} us per tridiagonal", start.elapsed().as_secs_f64() * 1e6 / n as f64);
+        let start = std::time::Instant::now();
+        for _ in 0..n {
+            sink += film.asperity(h).0;
+        }
+        println!("{:.3} us per asperity", start.elapsed().as_secs_f64() * 1e6 / n as f64);
+        let start = std::time::Instant::now();
+        for _ in 0..n {
+            sink += film.results(h, 0.0, 0.0, &c, 0).viscous_friction;
+        }
+        println!("{:.3} us per results ({sink})", start.elapsed().as_secs_f64() * 1e6 / n as f64);
     }
 }
