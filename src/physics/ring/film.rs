@@ -209,7 +209,8 @@ impl RingFilm {
             if !(0.0..=1.0).contains(&r.liner_share) {
                 return Err(format!("the liner's roughness share must be in [0, 1], got {}", r.liner_share));
             }
-            if !(r.boundary_shear_strength >= 0.0 && r.boundary_shear_strength.is_finite()) || !(r.boundary_friction_coefficient >= 0.0 && r.boundary_friction_coefficient.is_finite()) {
+            let bad = |v: f64| !v.is_finite() || v < 0.0;
+            if bad(r.boundary_shear_strength) || bad(r.boundary_friction_coefficient) {
                 return Err("boundary shear strength and friction coefficient must be finite and >= 0".into());
             }
         }
@@ -611,7 +612,7 @@ impl RingFilm {
                 return Err(format!("ring film {name} must be finite, got {v}"));
             }
         }
-        if !(cond.oil_supply >= 0.0) {
+        if cond.oil_supply.is_nan() || cond.oil_supply < 0.0 {
             return Err(format!("oil supply must be >= 0, got {}", cond.oil_supply));
         }
         if !(h_min.is_finite() && h_min > 0.0) {
@@ -629,7 +630,7 @@ impl RingFilm {
                 (h_min, h_dot, wa, 0)
             }
             Mode::Step { h_prev, dt } => {
-                if !(dt.is_finite() && dt > 0.0) || !(h_prev.is_finite() && h_prev > 0.0) {
+                if !dt.is_finite() || dt <= 0.0 || !h_prev.is_finite() || h_prev <= 0.0 {
                     return Err(format!("ring film step needs dt > 0 and h_prev > 0, got {dt}, {h_prev}"));
                 }
                 let mut h = h_min;
@@ -645,8 +646,8 @@ impl RingFilm {
                     let w1 = self.integrate(|i| self.p1[i]);
                     // ∂W/∂h at fixed ḣ: M⁻¹ of (∂b/∂h − ∂M/∂h p) on the free rows.
                     let mut y = std::mem::take(&mut self.y);
-                    for i in 0..self.n {
-                        y[i] = if self.fixed(i).is_some() {
+                    for (i, yi) in y.iter_mut().enumerate() {
+                        *yi = if self.fixed(i).is_some() {
                             0.0
                         } else {
                             -0.5 * u * (self.dhc[i] - self.dhc[i - 1])

@@ -36,7 +36,7 @@ impl LinerTemperature {
         if self.z.len() != self.temperature.len() || self.z.is_empty() {
             return Err("the liner temperature table needs as many temperatures as heights, at least one".into());
         }
-        if self.z.windows(2).any(|w| !(w[1] > w[0])) || self.z.iter().any(|z| !z.is_finite()) {
+        if self.z.iter().any(|z| !z.is_finite()) || self.z.windows(2).any(|w| w[1] <= w[0]) {
             return Err(format!("liner temperature heights must increase, got {:?}", self.z));
         }
         if self.temperature.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
@@ -126,7 +126,7 @@ impl RingPack {
         if !(initial_film.is_finite() && initial_film > 0.0) {
             return Err(format!("initial film must be finite and > 0, got {initial_film}"));
         }
-        if !(oil_supply >= 0.0) {
+        if oil_supply.is_nan() || oil_supply < 0.0 {
             return Err(format!("oil film on the liner must be >= 0 (0 or infinite: flooded), got {oil_supply}"));
         }
         match &viscosity {
@@ -237,13 +237,13 @@ impl RingPack {
         for _ in 0..substeps {
             self.gas.advance(&mut self.gas_state, inputs.cylinder_pressure, self.crankcase_pressure, h);
             interring = self.gas.pressures(&self.gas_state, inputs.cylinder_pressure, self.crankcase_pressure);
-            for k in 0..self.rings.len() {
+            for (k, result) in last.iter_mut().enumerate() {
                 let (cond, load) = self.conditions(k, inputs, &interring);
                 let guess = (self.h[k] + h * self.h_dot[k]).max(0.5 * self.h[k]);
                 let s = self.rings[k].film.solve(guess, &cond, load, Mode::Step { h_prev: self.h[k], dt: h })?;
                 self.h[k] = s.h_min;
                 self.h_dot[k] = s.h_dot;
-                last[k] = s;
+                *result = s;
             }
         }
         let out = last.iter().map(|s| self.ring_outputs(s, inputs)).collect();

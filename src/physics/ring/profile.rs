@@ -42,13 +42,13 @@ impl FaceProfile {
                 if points[0].0 != 0.0 || points[points.len() - 1].0 != 1.0 {
                     return Err("a tabulated profile must run from x/b = 0 to x/b = 1".into());
                 }
-                for w in points.windows(2) {
-                    if !(w[1].0 > w[0].0) {
-                        return Err(format!("tabulated profile positions must increase, got {} then {}", w[0].0, w[1].0));
-                    }
-                }
                 if points.iter().any(|p| !p.1.is_finite() || !p.0.is_finite()) {
                     return Err("tabulated profile values must be finite".into());
+                }
+                for w in points.windows(2) {
+                    if w[1].0 <= w[0].0 {
+                        return Err(format!("tabulated profile positions must increase, got {} then {}", w[0].0, w[1].0));
+                    }
                 }
             }
         }
