@@ -21,9 +21,9 @@
 //!   p_e = E I δ / (3π b r⁴) = E a³ δ / (36π r⁴),      F_t = E I δ / (3π r³).        (E-2)
 //! ```
 //!
-//! (the textbook ring-tension formula, e.g. Timoshenko, Strength of Materials II (1956) §13 for
-//! the curved bar; in ring-pack models Baker, Theodossiades, Rahnejat & Fitzsimons, J. Eng. Gas
-//! Turbines Power 134 (2012) 092801, and the research Diesel dissertation of DESIGN.md). The
+//! (the textbook ring-tension formula from the thin curved bar, as in Timoshenko's Strength of
+//! Materials, Part II, and the ring-pack models of Baker, Theodossiades, Rahnejat & Fitzsimons
+//! (J. Eng. Gas Turbines Power, 2012) and the research Diesel dissertation of DESIGN.md). The
 //! thin-beam form needs a ≪ r (a/r ≈ 0.08 for the research Diesel rings).
 //!
 //! The free gap is given as the opening angle α of the free ring of (outer) radius R_f: the gap

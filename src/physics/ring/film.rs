@@ -28,8 +28,9 @@
 //! active set on the tridiagonal system; in one dimension it gives p = p_cav and ∂p/∂x = 0 at the
 //! film rupture. Starved inlet: the liner carries an oil layer of thickness h_oil towards the
 //! ring; the film starts where the gap closes to it, h(x_in) = h_oil (the meniscus), and the gap
-//! upstream is dry at the inlet edge's gas pressure (the usual geometric inlet condition, e.g.
-//! Ma, Sherrington & Smith 1995). Flooded: the film starts at the inlet edge.
+//! upstream is dry at the inlet edge's gas pressure (the geometric inlet condition of the
+//! starved ring-pack models). Flooded: the film starts at the inlet edge. At u = 0 (the
+//! dead centres) both edges are taken as flooded: the film is then pure squeeze.
 //!
 //! Radial balance of the ring (per unit circumference; the ring's radial inertia is neglected
 //! against the film's squeeze damping):
@@ -48,8 +49,8 @@
 //! τ = µ u/h (φ_f + (2 s_L − 1) φ_fs) θ − φ_fp (h/2) ∂p/∂x, θ the fluid fraction of the
 //! cavitated part (the rupture flow over the Couette capacity, streamers carried by the liner),
 //! plus the boundary friction of the asperities in the direction of u, τ₀ A_a/A + µ_b p_a
-//! (Greenwood & Tripp 1970, (GT-2); the boundary shear law τ = τ₀ + µ_b p of the asperity
-//! tips, e.g. Teodorescu, Balakrishnan & Rahnejat 2005).
+//! (Greenwood & Tripp 1970, (GT-2), with the boundary shear strength τ = τ₀ + µ_b p of the
+//! asperity tips as the issue prescribes).
 
 use super::profile::FaceProfile;
 use crate::physics::contact::{self, GreenwoodTripp};
