@@ -141,3 +141,44 @@ fn grid_study() {
         println!("n {nodes}: {us:.1} us/step, mean power {power:.2} W, top |F| max {f1:.3} N, min film {:.4} um, asperity max {a1:.2} N", h1 * 1e6);
     }
 }
+
+/// Every option of the table runs a firing cycle without a failed step and with finite outputs:
+/// a starved inlet (1 µm of oil on the liner), blow-by, Vogel viscosity at the liner temperature,
+/// an asymmetric and a tabulated face. A starved ring rides lower than a flooded one: its
+/// cycle-mean film is thinner for every ring.
+#[test]
+fn every_option_runs_a_cycle_and_starvation_thins_the_films() {
+    let (_, inputs, dt) = crank_drive(1);
+    let run = |edit: &dyn Fn(&mut Values)| -> Vec<PackOutputs> {
+        let mut v = defaults();
+        edit(&mut v);
+        let mut pack = ring_pack(&v).unwrap();
+        inputs.iter().map(|i| pack.step(i, dt).unwrap()).collect()
+    };
+    let real = |v: &mut Values, name: &str, x: f64| {
+        let vr = <ring_pack::RingPackModel as Model>::info().by_name(name).unwrap().vr;
+        v.reals[vr as usize] = x;
+    };
+    let flooded = run(&|_| {});
+    let starved = run(&|v| real(v, "liner_oil_film", 1e-6));
+    let others = [
+        run(&|v| v.integers[ring_pack::ivr::GAS_MODEL as usize] = 1),
+        run(&|v| v.integers[ring_pack::ivr::RHEOLOGY as usize] = 1),
+        run(&|v| {
+            v.integers[ring_pack::ivr::PROFILE1 as usize] = 1;
+            real(v, "ring1_crown_offset", 0.3e-3);
+            real(v, "ring1_crown_height_lower", 15e-6);
+        }),
+        run(&|v| v.integers[ring_pack::ivr::PROFILE1 as usize + 1] = 2),
+    ];
+    for out in others.iter().chain([&flooded, &starved]) {
+        for o in out {
+            assert!(o.friction_force.is_finite() && o.power_loss.is_finite());
+            assert!(o.rings.iter().all(|r| r.min_film > 0.0 && r.min_film.is_finite() && r.asperity_force >= 0.0));
+        }
+    }
+    for k in 0..3 {
+        let mean = |out: &[PackOutputs]| out.iter().map(|o| o.rings[k].min_film).sum::<f64>() / out.len() as f64;
+        assert!(mean(&starved) < mean(&flooded), "ring {}: starved {} vs flooded {}", k + 1, mean(&starved), mean(&flooded));
+    }
+}
