@@ -10,6 +10,7 @@ pub mod journal_orbit;
 pub mod lubricant;
 pub mod oscillator;
 pub mod reynolds;
+pub mod ring;
 pub mod short_bearing;
 pub mod skirt;
 pub mod skirt_film;

@@ -382,3 +382,21 @@ def oscillator_with(path, a=None, b=None):
         text = text.replace(marker, marker + binding)
     path.write_text(text)
     return path
+
+
+# ---------------------------------------------------------------------------------------------
+# RingPack: the FMU, its DESIGN.md ports and its bundled parameter set.
+# ---------------------------------------------------------------------------------------------
+
+RING_PACK_FMU = FMU_DIR / "RingPack.fmu"
+RING_INPUTS = ["piston_position", "piston_velocity", "cylinder_pressure"]
+RING_OUTPUTS = (["friction_force", "power_loss"]
+                + [f"ring{n}_{q}" for n in (1, 2, 3) for q in ("friction_force", "min_film", "asperity_force")]
+                + ["interring_pressure1", "interring_pressure2"])
+
+
+@pytest.fixture(scope="session")
+def ring_pack_fmu():
+    if not RING_PACK_FMU.is_file():
+        pytest.fail(f"{RING_PACK_FMU} does not exist: run scripts/build-fmus first")
+    return RING_PACK_FMU
