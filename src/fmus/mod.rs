@@ -4,3 +4,4 @@
 
 pub mod bearing;
 pub mod crank_train;
+pub mod ring_pack;

@@ -2,7 +2,7 @@
 //! step by step by the CrankTrain binary (loaded through its C API, as an importer does) with the
 //! research Diesel set fmu/systems/research_diesel.ssv, through the physics RingPack calls.
 
-use ring_pack::ring_pack;
+use tribodyn::fmus::ring_pack::ring_pack;
 use std::path::Path;
 use tribodyn::fmi2::{Model, Values};
 use tribodyn::master::conformance::{build_and_load, Instance, OK};
