@@ -152,10 +152,26 @@ const GLOBALS: [Variable; 37] = [
     Variable::parameter(vr::LINER_TEMPERATURE + 4, "liner_temperature5", 413.15).unit("K", "degC").describe("Liner temperature at liner_z5 (assumed)"),
 ];
 
-/// The parameter rows, first in the RingPack table: the pack's, then each ring's.
-pub const PARAMETERS: [Variable; 70] = concat::<37, 33, 70>(
-    GLOBALS,
-    concat::<22, 11, 33>(concat::<11, 11, 22>(ring_rows!(1, 21.8e-3, 10e-6, "top"), ring_rows!(2, 17.3e-3, 10e-6, "second")), ring_rows!(3, 12.8e-3, 5e-6, "oil-control")),
+/// The Integer and String parameters, after the Real ones.
+const CHOICES: [Variable; 9] = [
+    Variable::integer_parameter(ivr::GAS_MODEL, "gas_model", 0).min(0.0).max(1.0).describe("Inter-ring pressures: 0 fractions of the cylinder pressure, 1 blow-by through the ring gaps"),
+    Variable::integer_parameter(ivr::RHEOLOGY, "rheology", 0).min(0.0).max(1.0).describe("0 the viscosity parameter, 1 Vogel at the liner temperature under each ring"),
+    Variable::integer_parameter(ivr::N_NODES, "n_nodes", 31).min(5.0).describe("Grid nodes across each ring face"),
+    Variable::integer_parameter(ivr::PROFILE1, "ring1_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 1: 0 parabolic, 1 asymmetric, 2 tabulated"),
+    Variable::integer_parameter(ivr::PROFILE1 + 1, "ring2_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 2"),
+    Variable::integer_parameter(ivr::PROFILE1 + 2, "ring3_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 3"),
+    Variable::string_parameter(svr::PROFILE_TABLE1, "ring1_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 1: 'x/b height_m; ...' from the lower edge"),
+    Variable::string_parameter(svr::PROFILE_TABLE1 + 1, "ring2_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 2"),
+    Variable::string_parameter(svr::PROFILE_TABLE1 + 2, "ring3_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 3"),
+];
+
+/// The parameter rows, first in the RingPack table: the pack's, each ring's, then the choices.
+pub const PARAMETERS: [Variable; 79] = concat::<70, 9, 79>(
+    concat::<37, 33, 70>(
+        GLOBALS,
+        concat::<22, 11, 33>(concat::<11, 11, 22>(ring_rows!(1, 21.8e-3, 10e-6, "top"), ring_rows!(2, 17.3e-3, 10e-6, "second")), ring_rows!(3, 12.8e-3, 5e-6, "oil-control")),
+    ),
+    CHOICES,
 );
 
 /// The ring pack the parameters describe.

@@ -5,7 +5,8 @@
 //! conjunction is rebuilt from the same parameter rows its FMU declares (src/fmus) and the
 //! wiring is the engine bus of DESIGN.md, found from the connections: the JournalBearings
 //! whose forces feed `bearing1_force_*` and `bearing2_force_*` are the mains, a
-//! JournalBearingOrbit loaded by `crankpin_load_rod_*` is the big end.
+//! JournalBearingOrbit loaded by `crankpin_load_rod_*` is the big end, a RingPack feeding
+//! `ring_friction_force` is the ring pack.
 //!
 //! Coupling, over each step h of the reference:
 //! - the crank train and its floating crankshaft advance in one Runge–Kutta integration with
@@ -13,7 +14,9 @@
 //!   their own linearisation, F = F₀ − K Δr − C Δv (exact to O(h²) per step, so the stiff
 //!   journal–film loop is integrated as one system);
 //! - every friction torque the crank sees is the film's at the start of the step;
-//! - the big-end orbit then advances over the same step under the crank-pin load at its end.
+//! - the big-end orbit then advances over the same step under the crank-pin load at its end, and
+//!   the ring pack under the piston's motion and the cylinder pressure at its end; their friction
+//!   reaches the crank at the next step.
 //!
 //! Every exchange is thus made at each step of h, and the result converges to the monolithic
 //! solution at first order in h; the study checks that halving h changes the figures it compares
@@ -23,10 +26,11 @@ use super::cosim::{Loaded, Run};
 use super::ssv::ParameterValue;
 use super::system::System;
 use crate::fmi2::{Context, Values, Variable};
-use crate::fmus::{bearing, crank_train};
+use crate::fmus::{bearing, crank_train, ring_pack};
 use crate::physics::bearing::BearingFilm;
 use crate::physics::crank_train::{CrankState, CrankTrain, Feedback};
 use crate::physics::journal_orbit::{Drive, Journal, Orbit};
+use crate::physics::ring::{PackInputs, PackOutputs, RingPack};
 use crate::physics::short_bearing::{BearingState, JournalKinematics};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -66,6 +70,12 @@ struct BigEnd {
     state: BearingState,
 }
 
+struct Rings {
+    name: String,
+    pack: RingPack,
+    outputs: PackOutputs,
+}
+
 /// An engine system rebuilt in-process.
 pub struct Engine {
     crank_name: String,
@@ -73,6 +83,7 @@ pub struct Engine {
     crank: CrankState,
     mains: [MainBearing; 2],
     big_end: Option<BigEnd>,
+    rings: Option<Rings>,
 }
 
 fn bearing_rows() -> Vec<Variable> {
@@ -132,14 +143,29 @@ impl Engine {
                 Some(BigEnd { name, film, orbit, journal, state: BearingState::default() })
             }
         };
+        let rings = match feeding("ring_friction_force") {
+            None => None,
+            Some(name) => {
+                if kind(name) != Some("RingPack") {
+                    return Err(format!("reference: '{name}' feeding the ring friction is not a RingPack"));
+                }
+                let c = system.components.iter().find(|c| c.name == name).expect("a component");
+                let mut pack = ring_pack::ring_pack(&values(&ring_pack::PARAMETERS, name, &c.parameters)?)?;
+                let outputs = pack.evaluate(&pack_inputs(&train, &state))?;
+                Some(Rings { name: name.to_string(), pack, outputs })
+            }
+        };
         // Every component must be one the reference rebuilds, or the two would not be the same system.
         for c in &system.components {
-            let known = c.name == crank.name || mains.iter().any(|m| m.name == c.name) || big_end.as_ref().is_some_and(|b| b.name == c.name);
+            let known = c.name == crank.name
+                || mains.iter().any(|m| m.name == c.name)
+                || big_end.as_ref().is_some_and(|b| b.name == c.name)
+                || rings.as_ref().is_some_and(|r| r.name == c.name);
             if !known {
-                return Err(format!("reference: component '{}' ({}) is not one the reference rebuilds (a crank train, its two mains and a big end)", c.name, kind(&c.name).unwrap_or("?")));
+                return Err(format!("reference: component '{}' ({}) is not one the reference rebuilds (a crank train, its two mains, a big end, a ring pack)", c.name, kind(&c.name).unwrap_or("?")));
             }
         }
-        let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end };
+        let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end, rings };
         engine.balance_big_end()?;
         Ok(engine)
     }
@@ -174,6 +200,9 @@ impl Engine {
         if let Some(b) = &self.big_end {
             f.bearing_friction_torque += b.state.friction_torque;
         }
+        if let Some(r) = &self.rings {
+            f.piston_friction_force += r.outputs.friction_force;
+        }
         Ok((states, f))
     }
 
@@ -193,6 +222,11 @@ impl Engine {
             out.push(format!("{}.journal_x", b.name));
             out.push(format!("{}.journal_y", b.name));
         }
+        if let Some(r) = &self.rings {
+            out.push(format!("{}.power_loss", r.name));
+            out.push(format!("{}.friction_force", r.name));
+            out.extend((1..=r.outputs.rings.len()).map(|n| format!("{}.ring{n}_min_film", r.name)));
+        }
         out
     }
 
@@ -208,6 +242,10 @@ impl Engine {
             row.extend(bearing(&b.state));
             row.extend(b.journal.position);
         }
+        if let Some(r) = &self.rings {
+            row.extend([r.outputs.power_loss, r.outputs.friction_force]);
+            row.extend(r.outputs.rings.iter().map(|x| x.min_film));
+        }
         row
     }
 
@@ -220,11 +258,20 @@ impl Engine {
             let drive = Drive { load: o.crankpin_load_rod, journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
             b.state = b.orbit.advance(&mut b.film, &mut b.journal, &drive, h)?;
         }
+        if let Some(r) = &mut self.rings {
+            r.outputs = r.pack.step(&pack_inputs(&self.train, &self.crank), h)?;
+        }
         if !self.crank.speed.is_finite() {
             return Err("reference: the crank train diverged".into());
         }
         Ok(())
     }
+}
+
+/// What a ring pack sees of the crank train at its state.
+fn pack_inputs(train: &CrankTrain, s: &CrankState) -> PackInputs {
+    let o = train.outputs(s, &Feedback::default());
+    PackInputs { piston_position: o.piston_position, piston_velocity: o.piston_velocity, cylinder_pressure: o.cylinder_pressure }
 }
 
 /// Runs the reference from 0 to `stop` at step `h`, recording every `every`-th step (and the

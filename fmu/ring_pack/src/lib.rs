@@ -26,16 +26,7 @@ macro_rules! ring_outputs {
     };
 }
 
-const OTHERS: [Variable; 35] = [
-    Variable::integer_parameter(ivr::GAS_MODEL, "gas_model", 0).min(0.0).max(1.0).describe("Inter-ring pressures: 0 fractions of the cylinder pressure, 1 blow-by through the ring gaps"),
-    Variable::integer_parameter(ivr::RHEOLOGY, "rheology", 0).min(0.0).max(1.0).describe("0 the viscosity parameter, 1 Vogel at the liner temperature under each ring"),
-    Variable::integer_parameter(ivr::N_NODES, "n_nodes", 31).min(5.0).describe("Grid nodes across each ring face"),
-    Variable::integer_parameter(ivr::PROFILE1, "ring1_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 1: 0 parabolic, 1 asymmetric, 2 tabulated"),
-    Variable::integer_parameter(ivr::PROFILE1 + 1, "ring2_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 2"),
-    Variable::integer_parameter(ivr::PROFILE1 + 2, "ring3_profile", 0).min(0.0).max(2.0).describe("Face profile of ring 3"),
-    Variable::string_parameter(svr::PROFILE_TABLE1, "ring1_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 1: 'x/b height_m; ...' from the lower edge"),
-    Variable::string_parameter(svr::PROFILE_TABLE1 + 1, "ring2_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 2"),
-    Variable::string_parameter(svr::PROFILE_TABLE1 + 2, "ring3_profile_table", "0 1e-5; 0.5 0; 1 1e-5").describe("Tabulated profile of ring 3"),
+const OTHERS: [Variable; 26] = [
     Variable::input(vr::PISTON_POSITION, "piston_position", 0.21134).unit("m", "mm").describe("Height of the gudgeon-pin axis above the crank axis"),
     Variable::input(vr::PISTON_VELOCITY, "piston_velocity", 0.0).unit("m/s", "mm/s").describe("d(piston_position)/dt, positive moving up"),
     Variable::input(vr::CYLINDER_PRESSURE, "cylinder_pressure", 101325.0).unit("Pa", "bar").describe("Cylinder gas pressure above the top ring (absolute)"),
@@ -52,7 +43,7 @@ const OTHERS: [Variable; 35] = [
     Variable::output(vr::INTERRING_GAS_MASS, "interring_gas_mass").si("kg").describe("Gas held between the rings (gas_model 1)"),
 ];
 
-static VARIABLES: [Variable; 105] = concat::<70, 35, 105>(PARAMETERS, OTHERS);
+static VARIABLES: [Variable; 105] = concat::<79, 26, 105>(PARAMETERS, OTHERS);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "RingPack",
