@@ -11,6 +11,7 @@ pub mod lubricant;
 pub mod oscillator;
 pub mod piston_dynamics;
 pub mod reynolds;
+pub mod ring;
 pub mod short_bearing;
 pub mod skirt;
 pub mod skirt_film;
