@@ -160,3 +160,39 @@ def test_bad_parameters_are_refused_with_a_reason(skirt_fmu):
                          logger=lambda env, inst, status, cat, msg: log.append(msg))
         text = b" ".join(m for m in log if m).decode("utf-8", "replace")
         assert name in text, (name, text)
+
+
+def test_fmu_state_round_trip_through_bytes_is_exact(skirt_fmu, tmp_path):
+    # fmpy's FMU2Slave: 20 steps of a firing pressure pulse, the state serialized, 10 more steps
+    # recorded; the bytes restored into the same instance give the same 10 steps bit for bit.
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(skirt_fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(skirt_fmu), unzipdir=str(tmp_path / "u")),
+                    modelIdentifier="PistonSkirt", instanceName="state")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    inputs = [vr[n] for n in ("piston_velocity", "piston_acceleration", "conrod_angle", "cylinder_pressure")]
+    outputs = [vr[n] for n in ("eccentricity_top", "eccentricity_bottom", "friction_force", "min_film_thrust")]
+    omega, r, lam, h = 445.058959258554, 0.031, 0.031 / 0.107, 2e-5
+
+    def step(n):
+        theta = omega * n * h
+        fmu.setReal(inputs, [-omega * r * (math.sin(theta) + 0.5 * lam * math.sin(2 * theta)),
+                             -omega**2 * r * (math.cos(theta) + lam * math.cos(2 * theta)),
+                             math.asin(lam * math.sin(theta)), 1e5 + 60e5 * math.exp(-((theta - 0.3) / 0.4) ** 2)])
+        fmu.doStep(currentCommunicationPoint=n * h, communicationStepSize=h)
+        return fmu.getReal(outputs)
+
+    for n in range(20):
+        step(n)
+    saved = fmu.serializeFMUstate(fmu.getFMUstate())
+    first = [step(n) for n in range(20, 30)]
+    fmu.setFMUstate(fmu.deSerializeFMUstate(saved))
+    assert [step(n) for n in range(20, 30)] == first
+    fmu.terminate()
+    fmu.freeInstance()
