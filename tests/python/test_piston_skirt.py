@@ -106,6 +106,20 @@ def test_crf450r_driven_by_the_crank_train_stays_on_the_thrust_side_with_small_t
     assert np.abs(skirt["side_force"][1:][held] - crank["side_force"][:-1][held]).max() < 0.15 * peak
 
 
+def test_crf450r_at_6250_rpm_bears_on_the_thrust_side_with_small_tilt(skirt_fmu):
+    # 6250 rpm: from 40° to 170° after firing TDC the thrust film is the thinner one, and
+    # |tilt| < 0.1° over the cycle (measured 0.060°). The pin axis itself crosses to thrust at
+    # ≈ 39.5° and drifts back across the liner axis after ≈ 145° (the larger primary inertia at
+    # this speed tilts the skirt while its thrust film stays the thinner), so the 4250 rpm
+    # check on the pin axis is not made here.
+    crank, skirt, cycle = engine_run(skirt_fmu, "honda_crf450r_6250")
+    a = angle_deg(crank)
+    power = cycle & (a > 40.0) & (a < 170.0)
+    assert np.all(skirt["min_film_thrust"][power] < skirt["min_film_antithrust"][power])
+    tilt = np.degrees(np.abs(skirt["tilt_angle"][cycle]))
+    assert tilt.max() < 0.1, tilt.max()
+
+
 def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # 1800 rpm, 100 µm clearance. The paper predicts a thrust-side film of about 15 µm at TDC;
     # the E6 skirt's size, profile and roughness are assumed (fmu/systems/ricardo_e6_piston_skirt.ssv),
