@@ -4,4 +4,6 @@
 
 pub mod bearing;
 pub mod crank_train;
+pub mod piston_skirt;
 pub mod ring_pack;
+pub mod skirt_film;

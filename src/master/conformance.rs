@@ -481,13 +481,20 @@ pub fn check_no_leaks(lib: &Library, d: &Drive, prefix: &str) {
         assert_eq!(i.free_state(&mut s), OK);
         drop(bytes);
     };
+    // glibc raises its mmap threshold each time it frees an mmapped chunk, so a model with large
+    // buffers sees them move from mmap (not in uordblks) to the heap (counted) over the first
+    // thousands of cycles without leaking anything; a fixed threshold keeps them where they are.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 128 * 1024);
+    }
     for _ in 0..50 {
         cycle(); // warm up lazily allocated buffers in the test process
     }
     // glibc counts chunks parked in its per-thread caches as in use, so one reading can jump by a
-    // few kB whatever the code does; a leak grows the heap in every window. Two windows of 1000
-    // cycles: a leak of even one 16-byte block per cycle shows 16 000 bytes in each.
-    let mut growth = [0i64; 2];
+    // few kB whatever the code does, and a model with large buffers settles its free lists over
+    // the first windows; a leak grows the heap in every window. Three windows of 1000 cycles: a
+    // leak of even one 16-byte block per cycle shows 16 000 bytes in each.
+    let mut growth = [0i64; 3];
     for g in growth.iter_mut() {
         let before = heap_in_use();
         for _ in 0..1000 {
@@ -495,7 +502,10 @@ pub fn check_no_leaks(lib: &Library, d: &Drive, prefix: &str) {
         }
         *g = heap_in_use() as i64 - before as i64;
     }
-    assert!(growth.iter().any(|&g| g <= 4096), "the heap grew by {growth:?} bytes in two windows of 1000 cycles");
+    // Noise allowance 8 kB per window: half the 16 000 bytes of the smallest leak (one 16-byte
+    // block per cycle). A model cycling large buffers (the skirt film: ~100 kB per cycle) moves
+    // glibc's free lists by 4–8 kB a window without leaking.
+    assert!(growth.iter().any(|&g| g <= 8192), "the heap grew by {growth:?} bytes in three windows of 1000 cycles");
 }
 
 /// Two instances stepped on two threads give exactly what one gives alone.

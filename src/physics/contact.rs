@@ -201,6 +201,9 @@ impl GreenwoodTripp {
                 return Err(format!("Greenwood–Tripp: {name} must be finite and positive, got {value}"));
             }
         }
+        // Build the F_n table now, once per process, rather than at the first thin film of a run
+        // (a model's memory then stays flat while it runs).
+        half_order_table();
         Ok(GreenwoodTripp { sigma, eta_beta_sigma, sigma_over_beta, composite_modulus })
     }
 

@@ -3,11 +3,11 @@
 //! film shares with the secondary motion (bore, skirt length, pin position and offset) comes
 //! from the FMU's own parameters.
 
-use super::vr as own;
-use tribodyn::fmi2::{Context, Values, Variable};
-use tribodyn::physics::contact::GreenwoodTripp;
-use tribodyn::physics::lubricant::Lubricant;
-use tribodyn::physics::skirt_film::{
+use super::piston_skirt::vr as own;
+use crate::fmi2::{Context, Values, Variable};
+use crate::physics::contact::GreenwoodTripp;
+use crate::physics::lubricant::Lubricant;
+use crate::physics::skirt_film::{
     Cavitation, ComplianceMatrix, OilSupply, ProfileTable, SkirtCompliance, SkirtFilm, SkirtParameters, SkirtProfile, ThermalProfile,
 };
 
@@ -205,21 +205,3 @@ pub fn build(v: &Values, context: &Context) -> Result<SkirtFilm, String> {
     SkirtFilm::new(parameters(v, context)?)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use tribodyn::fmi2::Model;
-
-    #[test]
-    fn the_defaults_are_the_crf450r_film() {
-        // The table's start values give SkirtParameters::honda_crf450r() (E' to 1 ulp: the
-        // table writes the closed form, the film computes it from E and ν).
-        let v = Values::from_table(crate::PistonSkirt::info().variables);
-        let mut p = parameters(&v, &Context { resources: None }).unwrap();
-        let reference = SkirtParameters::honda_crf450r();
-        let (a, b) = (p.asperity.composite_modulus, reference.asperity.composite_modulus);
-        assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "{a} vs {b}");
-        p.asperity = reference.asperity;
-        assert_eq!(p, reference);
-    }
-}

@@ -1,0 +1,114 @@
+//! The PistonSkirt parameters (the piston, its integration and, in skirt_film.rs, the film) and
+//! the secondary motion they make, shared by the PistonSkirt FMU and the engine reference.
+
+use crate::fmi2::variables::concat;
+use crate::fmi2::{Values, Variable};
+use crate::physics::piston_dynamics::{Integration, Liner, Piston, SecondaryMotion};
+
+/// Real value references: the piston and integration parameters, the film's, then the ports.
+pub mod vr {
+    pub const BORE: u32 = 0;
+    pub const SKIRT_LENGTH: u32 = 1;
+    pub const PIN_TO_SKIRT_TOP: u32 = 2;
+    pub const PIN_OFFSET: u32 = 3;
+    pub const COG_OFFSET: u32 = 4;
+    pub const COG_ABOVE_PIN: u32 = 5;
+    pub const PISTON_MASS: u32 = 6;
+    pub const PIN_MASS: u32 = 7;
+    pub const PISTON_INERTIA: u32 = 8;
+    pub const GRAVITY: u32 = 9;
+    pub const CRANKCASE_PRESSURE: u32 = 10;
+    pub const LINER_TEMPERATURE: u32 = 11;
+    pub const LINER_MASS: u32 = 12;
+    pub const LINER_STIFFNESS: u32 = 13;
+    pub const LINER_DAMPING: u32 = 14;
+    pub const INITIAL_ECCENTRICITY_TOP: u32 = 15;
+    pub const INITIAL_ECCENTRICITY_BOTTOM: u32 = 16;
+    pub const TOLERANCE: u32 = 17;
+    pub const MAX_STEP: u32 = 18;
+    pub const MIN_STEP: u32 = 19;
+    /// The film's Real parameters from here (film::vr), then the ports.
+    pub const FILM: u32 = 20;
+    pub const FIRST_PORT: u32 = FILM + crate::fmus::skirt_film::N_REAL;
+    // inputs
+    pub const PISTON_POSITION: u32 = FIRST_PORT + 0;
+    pub const PISTON_VELOCITY: u32 = FIRST_PORT + 1;
+    pub const PISTON_ACCELERATION: u32 = FIRST_PORT + 2;
+    pub const CONROD_ANGLE: u32 = FIRST_PORT + 3;
+    pub const CYLINDER_PRESSURE: u32 = FIRST_PORT + 4;
+    pub const LINER_DISPLACEMENT: u32 = FIRST_PORT + 5;
+    pub const LINER_VELOCITY: u32 = FIRST_PORT + 6;
+    // outputs
+    pub const FRICTION_FORCE: u32 = FIRST_PORT + 7;
+    pub const ECCENTRICITY_TOP: u32 = FIRST_PORT + 8;
+    pub const ECCENTRICITY_BOTTOM: u32 = FIRST_PORT + 9;
+    pub const TILT_ANGLE: u32 = FIRST_PORT + 10;
+    pub const LATERAL_VELOCITY: u32 = FIRST_PORT + 11;
+    pub const NORMAL_FORCE_THRUST: u32 = FIRST_PORT + 12;
+    pub const NORMAL_FORCE_ANTITHRUST: u32 = FIRST_PORT + 13;
+    pub const ASPERITY_FORCE: u32 = FIRST_PORT + 14;
+    pub const MIN_FILM_THRUST: u32 = FIRST_PORT + 15;
+    pub const MIN_FILM_ANTITHRUST: u32 = FIRST_PORT + 16;
+    pub const MAX_PRESSURE: u32 = FIRST_PORT + 17;
+    pub const POWER_LOSS: u32 = FIRST_PORT + 18;
+    pub const SLAP_ENERGY: u32 = FIRST_PORT + 19;
+    pub const LINER_FORCE: u32 = FIRST_PORT + 20;
+    pub const SIDE_FORCE: u32 = FIRST_PORT + 21;
+    pub const LINER_OWN_DISPLACEMENT: u32 = FIRST_PORT + 22;
+}
+
+pub const N_OWN: usize = 20;
+
+const OWN: [Variable; N_OWN] = [
+    Variable::parameter(vr::BORE, "bore", 0.096).unit("m", "mm").min(0.0).describe("Cylinder bore (gas force area)"),
+    Variable::parameter(vr::SKIRT_LENGTH, "skirt_length", 0.027).unit("m", "mm").min(0.0).describe("Axial length L of the skirt"),
+    Variable::parameter(vr::PIN_TO_SKIRT_TOP, "pin_to_skirt_top", 0.013).unit("m", "mm").min(0.0).describe("Distance a from the skirt top down to the gudgeon-pin axis"),
+    Variable::parameter(vr::PIN_OFFSET, "pin_offset", 0.0).unit("m", "mm").describe("Gudgeon-pin axis from the piston axis, positive towards the thrust side"),
+    Variable::parameter(vr::COG_OFFSET, "cog_offset", 0.0).unit("m", "mm").describe("Piston centre of mass from the piston axis, positive towards the thrust side"),
+    Variable::parameter(vr::COG_ABOVE_PIN, "cog_above_pin", 0.002).unit("m", "mm").describe("Height of the piston's centre of mass above the pin axis"),
+    Variable::parameter(vr::PISTON_MASS, "piston_mass", 0.3).unit("kg", "g").min(0.0).describe("Piston mass without the pin (rings included)"),
+    Variable::parameter(vr::PIN_MASS, "pin_mass", 0.08).unit("kg", "g").min(0.0).describe("Gudgeon-pin mass"),
+    Variable::parameter(vr::PISTON_INERTIA, "piston_inertia", 2.4e-4).si("kg.m2").min(0.0).describe("Piston moment of inertia about its centre of mass, axis parallel to the pin"),
+    Variable::parameter(vr::GRAVITY, "gravity", 9.81).si("m/s2").min(0.0).describe("Gravity along -z (cylinder vertical); 0 for none"),
+    Variable::parameter(vr::CRANKCASE_PRESSURE, "crankcase_pressure", 101325.0).unit("Pa", "bar").min(0.0).describe("Pressure under the piston"),
+    Variable::parameter(vr::LINER_TEMPERATURE, "liner_temperature", 383.15).unit("K", "degC").min(0.0).describe("Liner (and oil film) temperature"),
+    Variable::parameter(vr::LINER_MASS, "liner_mass", 0.0).unit("kg", "g").min(0.0).describe("Mass of the built-in lateral liner oscillator; 0 for none (the liner moves by the inputs only)"),
+    Variable::parameter(vr::LINER_STIFFNESS, "liner_stiffness", 8.0e7).unit("N/m", "kN/m").min(0.0).describe("Lateral stiffness of the built-in liner oscillator"),
+    Variable::parameter(vr::LINER_DAMPING, "liner_damping", 100.0).si("N.s/m").min(0.0).describe("Lateral damping of the built-in liner oscillator"),
+    Variable::parameter(vr::INITIAL_ECCENTRICITY_TOP, "initial_eccentricity_top", 0.0).unit("m", "um").describe("Skirt top edge from the liner axis at the start (at rest)"),
+    Variable::parameter(vr::INITIAL_ECCENTRICITY_BOTTOM, "initial_eccentricity_bottom", 0.0).unit("m", "um").describe("Skirt bottom edge from the liner axis at the start (at rest)"),
+    Variable::parameter(vr::TOLERANCE, "tolerance", 1e-8).unit("m", "um").min(0.0).describe("Local error allowed per internal step at the skirt edges (velocity: tolerance/max_step)"),
+    Variable::parameter(vr::MAX_STEP, "max_step", 2e-5).si("s").min(0.0).describe("Largest internal step of the secondary motion"),
+    Variable::parameter(vr::MIN_STEP, "min_step", 1e-10).si("s").min(0.0).describe("Smallest internal step before the motion is declared unresolvable"),
+];
+
+/// The parameter rows, first in the PistonSkirt table: the piston's, then the film's.
+pub const PARAMETERS: [Variable; N_OWN + super::skirt_film::N] = concat::<N_OWN, { super::skirt_film::N }, { N_OWN + super::skirt_film::N }>(OWN, super::skirt_film::PARAMETERS);
+
+/// The secondary motion the parameters describe.
+pub fn motion(v: &Values) -> Result<SecondaryMotion, String> {
+    let m = SecondaryMotion {
+        piston: Piston {
+            skirt_length: v.real(vr::SKIRT_LENGTH),
+            pin_to_skirt_top: v.real(vr::PIN_TO_SKIRT_TOP),
+            pin_offset: v.real(vr::PIN_OFFSET),
+            cog_offset: v.real(vr::COG_OFFSET),
+            cog_above_pin: v.real(vr::COG_ABOVE_PIN),
+            piston_mass: v.real(vr::PISTON_MASS),
+            pin_mass: v.real(vr::PIN_MASS),
+            piston_inertia: v.real(vr::PISTON_INERTIA),
+            bore: v.real(vr::BORE),
+            gravity: v.real(vr::GRAVITY),
+        },
+        liner: Liner { mass: v.real(vr::LINER_MASS), stiffness: v.real(vr::LINER_STIFFNESS), damping: v.real(vr::LINER_DAMPING) },
+        integration: Integration {
+            tolerance: v.real(vr::TOLERANCE),
+            max_step: v.real(vr::MAX_STEP),
+            min_step: v.real(vr::MIN_STEP),
+            fixed: false,
+        },
+    };
+    m.validate()?;
+    Ok(m)
+}
+
