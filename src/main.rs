@@ -708,6 +708,11 @@ fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: 
     let check = Report::new(&system, &loaded, &fine)?.compare(&reference)?;
     println!("# reference: step {reference_deg} deg ({:.3e} s), {:.3} s wall; halving its step changes the total power by {:.2e}, a conjunction's by {:.2e}, a minimum film by {:.2e}",
         h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error);
+    let fine_report = Report::new(&system, &loaded, &fine)?;
+    for (c, f) in reference.conjunctions.iter().zip(&fine_report.conjunctions) {
+        let films: Vec<String> = c.min_films.iter().zip(&f.min_films).map(|((n, a), (_, b))| format!("{n} {:.3} / {:.3} µm", a * 1e6, b * 1e6)).collect();
+        println!("# reference {}: {:.4} W (half step {:.4} W); {}", c.name, c.mean_power, f.mean_power, films.join(", "));
+    }
     println!("# reference total friction power {:.4} W", reference.total_power());
     println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf");
     for a in algorithms {

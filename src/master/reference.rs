@@ -6,7 +6,7 @@
 //! wiring is the engine bus of DESIGN.md, found from the connections: the JournalBearings
 //! whose forces feed `bearing1_force_*` and `bearing2_force_*` are the mains, a
 //! JournalBearingOrbit loaded by `crankpin_load_rod_*` is the big end, a RingPack feeding
-//! `ring_friction_force` is the ring pack.
+//! `ring_friction_force` is the ring pack, a PistonSkirt feeding `piston_friction_force` the skirt.
 //!
 //! Coupling, over each step h of the reference:
 //! - the crank train and its floating crankshaft advance in one Runge–Kutta integration with
@@ -15,8 +15,8 @@
 //!   journal–film loop is integrated as one system);
 //! - every friction torque the crank sees is the film's at the start of the step;
 //! - the big-end orbit then advances over the same step under the crank-pin load at its end, and
-//!   the ring pack under the piston's motion and the cylinder pressure at its end; their friction
-//!   reaches the crank at the next step.
+//!   the ring pack and the piston skirt under the piston's motion and the cylinder pressure at
+//!   its end; their friction reaches the crank at the next step.
 //!
 //! Every exchange is thus made at each step of h, and the result converges to the monolithic
 //! solution at first order in h; the study checks that halving h changes the figures it compares
@@ -26,11 +26,14 @@ use super::cosim::{Loaded, Run};
 use super::ssv::ParameterValue;
 use super::system::System;
 use crate::fmi2::{Context, Values, Variable};
-use crate::fmus::{bearing, crank_train, ring_pack};
+use crate::fmus::{bearing, crank_train, piston_skirt, ring_pack, skirt_film};
 use crate::physics::bearing::BearingFilm;
 use crate::physics::crank_train::{CrankState, CrankTrain, Feedback};
 use crate::physics::journal_orbit::{Drive, Journal, Orbit};
+use crate::physics::piston_dynamics::{Primary, SecondaryMotion, SecondaryState};
 use crate::physics::ring::{PackInputs, PackOutputs, RingPack};
+use crate::physics::skirt::SkirtLoads;
+use crate::physics::skirt_film::SkirtFilm;
 use crate::physics::short_bearing::{BearingState, JournalKinematics};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -70,6 +73,18 @@ struct BigEnd {
     state: BearingState,
 }
 
+struct Skirt {
+    name: String,
+    motion: SecondaryMotion,
+    /// The film as built; every step starts from it, as the FMU's steps do.
+    built: SkirtFilm,
+    film: SkirtFilm,
+    state: SecondaryState,
+    crankcase_pressure: f64,
+    liner_temperature: f64,
+    loads: SkirtLoads,
+}
+
 struct Rings {
     name: String,
     pack: RingPack,
@@ -84,6 +99,7 @@ pub struct Engine {
     mains: [MainBearing; 2],
     big_end: Option<BigEnd>,
     rings: Option<Rings>,
+    skirt: Option<Skirt>,
 }
 
 fn bearing_rows() -> Vec<Variable> {
@@ -155,17 +171,46 @@ impl Engine {
                 Some(Rings { name: name.to_string(), pack, outputs })
             }
         };
+        let skirt = match feeding("piston_friction_force") {
+            None => None,
+            Some(name) => {
+                if kind(name) != Some("PistonSkirt") {
+                    return Err(format!("reference: '{name}' feeding the piston friction is not a PistonSkirt"));
+                }
+                let i = system.components.iter().position(|c| c.name == name).expect("a component");
+                let c = &system.components[i];
+                let v = values(&piston_skirt::PARAMETERS, name, &c.parameters)?;
+                let skirt_resources = loaded.fmus[i].directory.join("resources");
+                let film = skirt_film::build(&v, &Context { resources: Some(&skirt_resources) })?;
+                let motion = piston_skirt::motion(&v)?;
+                let secondary = motion.state_at(v.real(piston_skirt::vr::INITIAL_ECCENTRICITY_TOP), v.real(piston_skirt::vr::INITIAL_ECCENTRICITY_BOTTOM));
+                let mut skirt = Skirt {
+                    name: name.to_string(),
+                    motion,
+                    built: film.clone(),
+                    film,
+                    state: secondary,
+                    crankcase_pressure: v.real(piston_skirt::vr::CRANKCASE_PRESSURE),
+                    liner_temperature: v.real(piston_skirt::vr::LINER_TEMPERATURE),
+                    loads: SkirtLoads::default(),
+                };
+                let p = skirt.primary(&train, &state, &Feedback::default());
+                skirt.loads = skirt.motion.outputs(&mut skirt.film, &skirt.state, &p, None)?.loads;
+                Some(skirt)
+            }
+        };
         // Every component must be one the reference rebuilds, or the two would not be the same system.
         for c in &system.components {
             let known = c.name == crank.name
                 || mains.iter().any(|m| m.name == c.name)
                 || big_end.as_ref().is_some_and(|b| b.name == c.name)
-                || rings.as_ref().is_some_and(|r| r.name == c.name);
+                || rings.as_ref().is_some_and(|r| r.name == c.name)
+                || skirt.as_ref().is_some_and(|k| k.name == c.name);
             if !known {
-                return Err(format!("reference: component '{}' ({}) is not one the reference rebuilds (a crank train, its two mains, a big end, a ring pack)", c.name, kind(&c.name).unwrap_or("?")));
+                return Err(format!("reference: component '{}' ({}) is not one the reference rebuilds (a crank train, its two mains, a big end, a piston skirt, a ring pack)", c.name, kind(&c.name).unwrap_or("?")));
             }
         }
-        let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end, rings };
+        let mut engine = Engine { crank_name: crank.name.clone(), train, crank: state, mains, big_end, rings, skirt };
         engine.balance_big_end()?;
         Ok(engine)
     }
@@ -203,6 +248,9 @@ impl Engine {
         if let Some(r) = &self.rings {
             f.piston_friction_force += r.outputs.friction_force;
         }
+        if let Some(k) = &self.skirt {
+            f.piston_friction_force += k.loads.friction_force;
+        }
         Ok((states, f))
     }
 
@@ -221,6 +269,11 @@ impl Engine {
             out.extend(bearing.iter().map(|n| format!("{}.{n}", b.name)));
             out.push(format!("{}.journal_x", b.name));
             out.push(format!("{}.journal_y", b.name));
+        }
+        if let Some(k) = &self.skirt {
+            for n in ["power_loss", "friction_force", "min_film_thrust", "min_film_antithrust"] {
+                out.push(format!("{}.{n}", k.name));
+            }
         }
         if let Some(r) = &self.rings {
             out.push(format!("{}.power_loss", r.name));
@@ -242,6 +295,9 @@ impl Engine {
             row.extend(bearing(&b.state));
             row.extend(b.journal.position);
         }
+        if let Some(k) = &self.skirt {
+            row.extend([k.loads.power_loss, k.loads.friction_force, k.loads.min_film_thrust, k.loads.min_film_antithrust]);
+        }
         if let Some(r) = &self.rings {
             row.extend([r.outputs.power_loss, r.outputs.friction_force]);
             row.extend(r.outputs.rings.iter().map(|x| x.min_film));
@@ -261,10 +317,33 @@ impl Engine {
         if let Some(r) = &mut self.rings {
             r.outputs = r.pack.step(&pack_inputs(&self.train, &self.crank), h)?;
         }
+        if let Some(k) = &mut self.skirt {
+            k.film.clone_from(&k.built);
+            let p = k.primary(&self.train, &self.crank, &f);
+            let (loads, _) = k.motion.advance(&mut k.film, &mut k.state, &p, h)?;
+            k.loads = k.motion.outputs(&mut k.film, &k.state, &p, Some(loads))?.loads;
+        }
         if !self.crank.speed.is_finite() {
             return Err("reference: the crank train diverged".into());
         }
         Ok(())
+    }
+}
+
+impl Skirt {
+    /// What the skirt sees of the crank train at its state (the liner held still).
+    fn primary(&self, train: &CrankTrain, s: &CrankState, f: &Feedback) -> Primary {
+        let o = train.outputs(s, f);
+        Primary {
+            piston_velocity: o.piston_velocity,
+            piston_acceleration: o.piston_acceleration,
+            conrod_angle: o.conrod_angle,
+            cylinder_pressure: o.cylinder_pressure,
+            crankcase_pressure: self.crankcase_pressure,
+            liner_displacement: 0.0,
+            liner_velocity: 0.0,
+            liner_temperature: self.liner_temperature,
+        }
     }
 }
 

@@ -16,7 +16,7 @@ from conftest import FMU_DIR, REPO, TRIBODYN
 
 SYSTEMS = REPO / "fmu" / "systems"
 SSD = SYSTEMS / "ricardo_e6.ssd"
-FMUS = ["CrankTrain.fmu", "JournalBearing.fmu", "JournalBearingOrbit.fmu"]
+FMUS = ["CrankTrain.fmu", "JournalBearing.fmu", "JournalBearingOrbit.fmu", "PistonSkirt.fmu", "RingPack.fmu"]
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
 
@@ -55,14 +55,14 @@ def cycle_mean(data, name, mask):
 def test_the_report_writes_every_plot_and_the_summary(default_run):
     out, stdout, _ = default_run
     report = out / "report"
-    for name in ["films", "friction_power", "bearing_friction_torque", "crank_speed", "crank_speed_orders",
+    for name in ["films", "friction_power", "bearing_friction_torque", "piston_friction_force", "crank_speed", "crank_speed_orders",
                  "friction_breakdown", "orbit_main1", "orbit_main2", "orbit_big_end"]:
         png = report / f"{name}.png"
         assert png.is_file() and png.stat().st_size > 10_000, f"{png} missing or empty"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     summary = (report / "summary.txt").read_text()
     assert summary in stdout
-    for c in ["main1", "main2", "big_end", "total"]:
+    for c in ["main1", "main2", "big_end", "skirt", "rings", "total"]:
         assert re.search(rf"^\s+{c}\s+\d", summary, re.M), f"no line for {c} in\n{summary}"
     assert (report / "ricardo_e6.csv").is_file()
 
@@ -84,19 +84,19 @@ def test_the_summary_agrees_with_the_recorded_power(default_run):
     recomputed here from the CSV, to the summary's two decimals."""
     _, stdout, data = default_run
     k = np.floor(data["crank.crank_angle"][-1] / (4 * math.pi)) - 1
-    for c in ["main1", "main2", "big_end"]:
+    for c in ["main1", "main2", "big_end", "skirt", "rings"]:
         line = re.search(rf"^\s+{c}\s+([\d.]+)\s", stdout, re.M)
         assert line, stdout
         assert float(line.group(1)) == pytest.approx(exact_cycle_mean(data, f"{c}.power_loss", k), abs=0.0051)
 
 
 def test_the_state_is_periodic_after_four_cycles(default_run):
-    """Each bearing's mean friction power changes by under 1 % from the third cycle to the
-    fourth (measured 3.5e-4 for the mains and 4.8e-4 for the big end): the start-up transient
-    of the floating crankshaft (released centred in its bearings) has died out."""
+    """Each conjunction's mean friction power changes by under 1 % from the third cycle to the
+    fourth (measured about 9e-5 for all five): the start-up transient of the floating crankshaft
+    (released centred in its bearings) and of the piston's secondary motion has died out."""
     _, _, data = default_run
     before, last = last_cycles(data, 2)
-    for c in ["main1", "main2", "big_end"]:
+    for c in ["main1", "main2", "big_end", "skirt", "rings"]:
         a, b = cycle_mean(data, f"{c}.power_loss", before), cycle_mean(data, f"{c}.power_loss", last)
         assert abs(b - a) < 0.01 * b, f"{c}: {a:.3f} W then {b:.3f} W"
 
@@ -147,7 +147,7 @@ def test_the_committed_systems_are_what_the_generator_writes(tmp_path):
     the committed ones must be its current output (run it after changing an engine's sets)."""
     subprocess.run([str(REPO / "scripts" / "make-engine-systems"), str(tmp_path)], check=True)
     written = sorted(p.name for p in tmp_path.iterdir())
-    assert len(written) == 10, written
+    assert len(written) == 14, written  # 5 systems, 5 crank sets, 4 skirt sets (no Diesel skirt set)
     for name in written:
         assert (tmp_path / name).read_text() == (SYSTEMS / name).read_text(), f"{name} is stale: run scripts/make-engine-systems"
 
@@ -181,14 +181,17 @@ def system_dir(tmp_path_factory):
 
 
 SIGNALS = ["crank.crank_speed", "crank.journal1_x", "crank.journal2_y", "main1.power_loss",
-           "main2.force_x", "big_end.min_film_thickness", "big_end.journal_x"]
+           "main2.force_x", "big_end.min_film_thickness", "big_end.journal_x", "skirt.friction_force",
+           "skirt.eccentricity_top", "rings.friction_force", "rings.ring1_min_film"]
 
 
 def test_libcosim_runs_the_same_system_and_matches_the_master(system_dir, tmp_path):
     """libcosimpy loads the same .ssd, parameter sets and FMUs and steps it; with the master in
     libcosim's scheme (Jacobi, inputs held, outputs read right after the step: --no-exchange) the
-    two agree over 500 steps to 1e-9 relative (the oscillator system agrees to 1e-12; here the
-    bearings' thin films amplify rounding in the time libcosim passes in nanoseconds)."""
+    two agree over 500 steps to 1e-5 relative. Measured: the crank train and bearings to 1e-9 …
+    2e-7, the skirt to 3e-10, the ring pack to 7e-6 (its films' Newton stops at 1e-8, so the
+    last-bit differences of libcosim's nanosecond time base reach its films amplified by their
+    stiffness); the oscillator system agrees to 1e-12."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -196,7 +199,7 @@ def test_libcosim_runs_the_same_system_and_matches_the_master(system_dir, tmp_pa
     log_output_level(CosimLogLevel.WARNING)
     execution = CosimExecution.from_ssp_file(str(system_dir / "ricardo_e6.ssd"), step_size=int(round(STEP * 1e9)))
     infos = {s.name.decode(): s.index for s in execution.slave_infos()}
-    assert sorted(infos) == ["big_end", "crank", "main1", "main2"]
+    assert sorted(infos) == ["big_end", "crank", "main1", "main2", "rings", "skirt"]
     refs = {}
     for name, index in infos.items():
         for v in execution.slave_variables(index):
@@ -216,7 +219,7 @@ def test_libcosim_runs_the_same_system_and_matches_the_master(system_dir, tmp_pa
     assert len(master["time"]) == STEPS + 1
     assert got["crank.journal1_x"] != 0.0, "the crankshaft did not float: the parameter set was not applied"
     for s in SIGNALS:
-        assert master[s][-1] == pytest.approx(got[s], rel=1e-9, abs=1e-18), s
+        assert master[s][-1] == pytest.approx(got[s], rel=1e-5, abs=1e-18), s
 
 
 def test_crf450r_system_conrod_vertical_and_side_load_after_the_pressure_peak(tmp_path):
