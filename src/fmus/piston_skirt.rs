@@ -2,8 +2,10 @@
 //! the secondary motion they make, shared by the PistonSkirt FMU and the engine reference.
 
 use crate::fmi2::variables::concat;
-use crate::fmi2::{Values, Variable};
-use crate::physics::piston_dynamics::{Integration, Liner, Piston, SecondaryMotion};
+use crate::fmi2::{Context, Values, Variable};
+use crate::physics::piston_dynamics::{Integration, Liner, Piston, Primary, SecondaryMotion, SecondaryOutputs, SecondaryState};
+use crate::physics::skirt::SkirtLoads;
+use crate::physics::skirt_film::SkirtFilm;
 
 /// Real value references: the piston and integration parameters, the film's, then the ports.
 pub mod vr {
@@ -112,3 +114,66 @@ pub fn motion(v: &Values) -> Result<SecondaryMotion, String> {
     Ok(m)
 }
 
+/// The piston on its skirt film as the parameters describe it: the secondary motion and its
+/// state, and the film every step starts from, so that the film's warm start (its last
+/// pressures) carries nothing from one step to the next and a step depends on the state and the
+/// inputs only (bit-exact FMU-state round trips).
+#[derive(Clone)]
+pub struct SkirtedPiston {
+    pub motion: SecondaryMotion,
+    built: SkirtFilm,
+    film: SkirtFilm,
+    pub state: SecondaryState,
+    crankcase_pressure: f64,
+    liner_temperature: f64,
+}
+
+impl SkirtedPiston {
+    pub fn new(v: &Values, context: &Context) -> Result<Self, String> {
+        let motion = motion(v)?;
+        let film = super::skirt_film::build(v, context)?;
+        let crankcase_pressure = v.real(vr::CRANKCASE_PRESSURE);
+        let liner_temperature = v.real(vr::LINER_TEMPERATURE);
+        if !(crankcase_pressure.is_finite() && crankcase_pressure >= 0.0) {
+            return Err(format!("crankcase_pressure must be finite and >= 0, got {crankcase_pressure}"));
+        }
+        if !(liner_temperature.is_finite() && liner_temperature > 0.0) {
+            return Err(format!("liner_temperature must be finite and > 0 K, got {liner_temperature}"));
+        }
+        let state = motion.state_at(v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM));
+        Ok(SkirtedPiston { motion, built: film.clone(), film, state, crankcase_pressure, liner_temperature })
+    }
+
+    /// What the skirt sees: the primary motion and gas pressure, with its own crankcase pressure
+    /// and liner temperature.
+    pub fn primary(&self, piston_velocity: f64, piston_acceleration: f64, conrod_angle: f64, cylinder_pressure: f64, liner: [f64; 2]) -> Primary {
+        Primary {
+            piston_velocity,
+            piston_acceleration,
+            conrod_angle,
+            cylinder_pressure,
+            crankcase_pressure: self.crankcase_pressure,
+            liner_displacement: liner[0],
+            liner_velocity: liner[1],
+            liner_temperature: self.liner_temperature,
+        }
+    }
+
+    /// The outputs at the present state: from the film as built, or from the loads of the step
+    /// just taken.
+    pub fn outputs(&mut self, p: &Primary, loads: Option<SkirtLoads>) -> Result<SecondaryOutputs, String> {
+        if loads.is_none() {
+            self.film.clone_from(&self.built);
+        }
+        self.motion.outputs(&mut self.film, &self.state, p, loads)
+    }
+
+    /// One step of `dt`; the state changes only if the step succeeds.
+    pub fn advance(&mut self, p: &Primary, dt: f64) -> Result<SkirtLoads, String> {
+        self.film.clone_from(&self.built);
+        let mut state = self.state;
+        let (loads, _) = self.motion.advance(&mut self.film, &mut state, p, dt)?;
+        self.state = state;
+        Ok(loads)
+    }
+}

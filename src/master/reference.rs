@@ -26,14 +26,14 @@ use super::cosim::{Loaded, Run};
 use super::ssv::ParameterValue;
 use super::system::System;
 use crate::fmi2::{Context, Values, Variable};
-use crate::fmus::{bearing, crank_train, piston_skirt, ring_pack, skirt_film};
+use crate::fmus::piston_skirt::{self, SkirtedPiston};
+use crate::fmus::{bearing, crank_train, ring_pack};
 use crate::physics::bearing::BearingFilm;
 use crate::physics::crank_train::{CrankState, CrankTrain, Feedback};
 use crate::physics::journal_orbit::{Drive, Journal, Orbit};
-use crate::physics::piston_dynamics::{Primary, SecondaryMotion, SecondaryState};
+use crate::physics::piston_dynamics::Primary;
 use crate::physics::ring::{PackInputs, PackOutputs, RingPack};
 use crate::physics::skirt::SkirtLoads;
-use crate::physics::skirt_film::SkirtFilm;
 use crate::physics::short_bearing::{BearingState, JournalKinematics};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -75,13 +75,7 @@ struct BigEnd {
 
 struct Skirt {
     name: String,
-    motion: SecondaryMotion,
-    /// The film as built; every step starts from it, as the FMU's steps do.
-    built: SkirtFilm,
-    film: SkirtFilm,
-    state: SecondaryState,
-    crankcase_pressure: f64,
-    liner_temperature: f64,
+    piston: SkirtedPiston,
     loads: SkirtLoads,
 }
 
@@ -181,21 +175,9 @@ impl Engine {
                 let c = &system.components[i];
                 let v = values(&piston_skirt::PARAMETERS, name, &c.parameters)?;
                 let skirt_resources = loaded.fmus[i].directory.join("resources");
-                let film = skirt_film::build(&v, &Context { resources: Some(&skirt_resources) })?;
-                let motion = piston_skirt::motion(&v)?;
-                let secondary = motion.state_at(v.real(piston_skirt::vr::INITIAL_ECCENTRICITY_TOP), v.real(piston_skirt::vr::INITIAL_ECCENTRICITY_BOTTOM));
-                let mut skirt = Skirt {
-                    name: name.to_string(),
-                    motion,
-                    built: film.clone(),
-                    film,
-                    state: secondary,
-                    crankcase_pressure: v.real(piston_skirt::vr::CRANKCASE_PRESSURE),
-                    liner_temperature: v.real(piston_skirt::vr::LINER_TEMPERATURE),
-                    loads: SkirtLoads::default(),
-                };
+                let mut skirt = Skirt { name: name.to_string(), piston: SkirtedPiston::new(&v, &Context { resources: Some(&skirt_resources) })?, loads: SkirtLoads::default() };
                 let p = skirt.primary(&train, &state, &Feedback::default());
-                skirt.loads = skirt.motion.outputs(&mut skirt.film, &skirt.state, &p, None)?.loads;
+                skirt.loads = skirt.piston.outputs(&p, None)?.loads;
                 Some(skirt)
             }
         };
@@ -318,10 +300,9 @@ impl Engine {
             r.outputs = r.pack.step(&pack_inputs(&self.train, &self.crank), h)?;
         }
         if let Some(k) = &mut self.skirt {
-            k.film.clone_from(&k.built);
             let p = k.primary(&self.train, &self.crank, &f);
-            let (loads, _) = k.motion.advance(&mut k.film, &mut k.state, &p, h)?;
-            k.loads = k.motion.outputs(&mut k.film, &k.state, &p, Some(loads))?.loads;
+            let loads = k.piston.advance(&p, h)?;
+            k.loads = k.piston.outputs(&p, Some(loads))?.loads;
         }
         if !self.crank.speed.is_finite() {
             return Err("reference: the crank train diverged".into());
@@ -334,16 +315,7 @@ impl Skirt {
     /// What the skirt sees of the crank train at its state (the liner held still).
     fn primary(&self, train: &CrankTrain, s: &CrankState, f: &Feedback) -> Primary {
         let o = train.outputs(s, f);
-        Primary {
-            piston_velocity: o.piston_velocity,
-            piston_acceleration: o.piston_acceleration,
-            conrod_angle: o.conrod_angle,
-            cylinder_pressure: o.cylinder_pressure,
-            crankcase_pressure: self.crankcase_pressure,
-            liner_displacement: 0.0,
-            liner_velocity: 0.0,
-            liner_temperature: self.liner_temperature,
-        }
+        self.piston.primary(o.piston_velocity, o.piston_acceleration, o.conrod_angle, o.cylinder_pressure, [0.0; 2])
     }
 }
 

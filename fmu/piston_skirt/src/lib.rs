@@ -5,11 +5,10 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
-pub use tribodyn::fmus::piston_skirt::{motion, vr, N_OWN, PARAMETERS};
+pub use tribodyn::fmus::piston_skirt::{motion, vr, SkirtedPiston, N_OWN, PARAMETERS};
 pub use tribodyn::fmus::skirt_film as film;
-use tribodyn::physics::piston_dynamics::{Primary, SecondaryMotion, SecondaryOutputs, SecondaryState};
+use tribodyn::physics::piston_dynamics::{Primary, SecondaryOutputs, SecondaryState};
 use tribodyn::physics::skirt::SkirtLoads;
-use tribodyn::physics::skirt_film::SkirtFilm;
 
 
 /// Inputs the outputs follow directly (the film sees the sliding speed, the gas pressure and
@@ -59,30 +58,9 @@ static INFO: ModelInfo = ModelInfo {
     can_interpolate_inputs: false,
 };
 
-fn primary(v: &Values, crankcase_pressure: f64, liner_temperature: f64) -> Primary {
-    Primary {
-        piston_velocity: v.real(vr::PISTON_VELOCITY),
-        piston_acceleration: v.real(vr::PISTON_ACCELERATION),
-        conrod_angle: v.real(vr::CONROD_ANGLE),
-        cylinder_pressure: v.real(vr::CYLINDER_PRESSURE),
-        crankcase_pressure,
-        liner_displacement: v.real(vr::LINER_DISPLACEMENT),
-        liner_velocity: v.real(vr::LINER_VELOCITY),
-        liner_temperature,
-    }
-}
-
 #[derive(Clone)]
 pub struct PistonSkirt {
-    motion: SecondaryMotion,
-    /// The film as built: every step starts from it, so that the film's warm start (its last
-    /// pressures) carries nothing from one communication step to the next and a step depends
-    /// on the FMU state and the inputs only (bit-exact FMU-state round trips).
-    built: SkirtFilm,
-    film: SkirtFilm,
-    state: SecondaryState,
-    crankcase_pressure: f64,
-    liner_temperature: f64,
+    piston: SkirtedPiston,
 }
 
 impl PistonSkirt {
@@ -112,7 +90,13 @@ impl PistonSkirt {
     }
 
     fn primary(&self, v: &Values) -> Primary {
-        primary(v, self.crankcase_pressure, self.liner_temperature)
+        self.piston.primary(
+            v.real(vr::PISTON_VELOCITY),
+            v.real(vr::PISTON_ACCELERATION),
+            v.real(vr::CONROD_ANGLE),
+            v.real(vr::CYLINDER_PRESSURE),
+            [v.real(vr::LINER_DISPLACEMENT), v.real(vr::LINER_VELOCITY)],
+        )
     }
 }
 
@@ -122,44 +106,26 @@ impl Model for PistonSkirt {
     }
 
     fn new(v: &Values, context: &Context) -> Result<Self, String> {
-        let motion = motion(v)?;
-        let film = film::build(v, context)?;
-        let crankcase_pressure = v.real(vr::CRANKCASE_PRESSURE);
-        let liner_temperature = v.real(vr::LINER_TEMPERATURE);
-        if !(crankcase_pressure.is_finite() && crankcase_pressure >= 0.0) {
-            return Err(format!("crankcase_pressure must be finite and >= 0, got {crankcase_pressure}"));
-        }
-        if !(liner_temperature.is_finite() && liner_temperature > 0.0) {
-            return Err(format!("liner_temperature must be finite and > 0 K, got {liner_temperature}"));
-        }
-        let state = motion.state_at(v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM));
-        let mut model = PistonSkirt { motion, built: film.clone(), film, state, crankcase_pressure, liner_temperature };
+        let mut model = PistonSkirt { piston: SkirtedPiston::new(v, context)? };
         // The start position must be one the film accepts (inside the clearance).
         let p = model.primary(v);
-        model.motion.outputs(&mut model.film, &model.state, &p, None).map_err(|e| format!("the initial skirt position: {e}"))?;
+        model.piston.outputs(&p, None).map_err(|e| format!("the initial skirt position: {e}"))?;
         Ok(model)
     }
 
     fn evaluate(&mut self, v: &mut Values, _time: f64) -> Result<(), ModelError> {
-        self.film.clone_from(&self.built);
         let p = self.primary(v);
-        let o = self.motion.outputs(&mut self.film, &self.state, &p, None)?;
+        let o = self.piston.outputs(&p, None)?;
         self.write(v, &o);
         Ok(())
     }
 
     fn do_step(&mut self, v: &mut Values, time: f64, step: f64) -> Result<(), ModelError> {
-        self.film.clone_from(&self.built);
         let p = self.primary(v);
         // A motion the integrator cannot resolve is a step to retry (smaller, or from an
         // earlier state); the state is left where the step began.
-        let mut state = self.state;
-        let (loads, _) = self
-            .motion
-            .advance(&mut self.film, &mut state, &p, step)
-            .map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
-        self.state = state;
-        let o = self.motion.outputs(&mut self.film, &self.state, &p, Some(loads))?;
+        let loads = self.piston.advance(&p, step).map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
+        let o = self.piston.outputs(&p, Some(loads))?;
         self.write(v, &o);
         Ok(())
     }
@@ -167,7 +133,7 @@ impl Model for PistonSkirt {
     /// The piston and liner coordinates, their rates, the proposed next internal step, then
     /// (if the motion has taken a step) the Newton Jacobian's 18 film terms.
     fn state(&self) -> Vec<f64> {
-        let s = &self.state;
+        let s = &self.piston.state;
         let mut x = s.position.to_vec();
         x.extend(s.velocity);
         x.push(s.next_step);
@@ -185,7 +151,7 @@ impl Model for PistonSkirt {
             return Err("a PistonSkirt state must be finite".into());
         }
         let linearisation = (x.len() == 25).then(|| std::array::from_fn(|k| x[7 + k]));
-        self.state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation };
+        self.piston.state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation };
         Ok(())
     }
 }
