@@ -141,7 +141,7 @@ fn parameter(system: &System, loaded: &Loaded, component: &str, name: &str) -> R
 }
 
 /// The rows of complete cycle `k` (crank angle in [4πk, 4π(k+1))).
-fn cycle_rows<'a>(run: &'a Run, angle: usize, k: f64) -> Vec<&'a Vec<f64>> {
+fn cycle_rows(run: &Run, angle: usize, k: f64) -> Vec<&Vec<f64>> {
     run.rows.iter().filter(|r| (r[angle] / (4.0 * PI)).floor() == k).collect()
 }
 
