@@ -47,15 +47,7 @@ fn values(rows: &[Variable], component: &str, parameters: &[(String, ParameterVa
             .iter()
             .find(|r| r.name == name.as_str())
             .ok_or_else(|| format!("reference: component '{component}' has no parameter '{name}' in its rows"))?;
-        let i = row.vr as usize;
-        use crate::fmi2::variables::VarType;
-        match (value, row.var_type) {
-            (ParameterValue::Real(x), VarType::Real) => v.reals[i] = *x,
-            (ParameterValue::Integer(x), VarType::Integer) => v.integers[i] = *x,
-            (ParameterValue::Integer(x), VarType::Real) => v.reals[i] = *x as f64,
-            (ParameterValue::String(x), VarType::String) => v.strings[i] = x.clone(),
-            (value, t) => return Err(format!("reference: '{component}.{name}' is a {t:?}, the system gives {value:?}")),
-        }
+        super::ssv::set_value(&mut v, row, value).map_err(|e| format!("reference: component '{component}': {e}"))?;
     }
     Ok(v)
 }

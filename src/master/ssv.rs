@@ -1,7 +1,7 @@
 //! SSP 1.0 parameter sets (.ssv): named values with their types, read with quick-xml.
 
 use crate::fmi2::variables::VarType;
-use crate::fmi2::{ModelInfo, Values};
+use crate::fmi2::{ModelInfo, Values, Variable};
 use quick_xml::events::Event;
 use std::path::Path;
 
@@ -104,18 +104,25 @@ impl ParameterSet {
             let v = info
                 .by_name(&p.name)
                 .ok_or_else(|| format!("{}: {} has no variable '{}'", self.name, info.model_identifier, p.name))?;
-            let i = v.vr as usize;
-            match (&p.value, v.var_type) {
-                (ParameterValue::Real(x), VarType::Real) => values.reals[i] = *x,
-                (ParameterValue::Integer(x), VarType::Integer) => values.integers[i] = *x,
-                (ParameterValue::Integer(x), VarType::Real) => values.reals[i] = *x as f64,
-                (ParameterValue::Boolean(x), VarType::Boolean) => values.booleans[i] = *x,
-                (ParameterValue::String(x), VarType::String) => values.strings[i] = x.clone(),
-                (value, t) => return Err(format!("{}: '{}' is a {t:?}, the set gives {value:?}", self.name, p.name)),
-            }
+            set_value(values, v, &p.value).map_err(|e| format!("{}: {e}", self.name))?;
         }
         Ok(())
     }
+}
+
+/// Writes one value into the values of an FMU table, the types checked (an Integer may set a
+/// Real), as fmi2SetXXX before initialization would.
+pub fn set_value(values: &mut Values, v: &Variable, value: &ParameterValue) -> Result<(), String> {
+    let i = v.vr as usize;
+    match (value, v.var_type) {
+        (ParameterValue::Real(x), VarType::Real) => values.reals[i] = *x,
+        (ParameterValue::Integer(x), VarType::Integer) => values.integers[i] = *x,
+        (ParameterValue::Integer(x), VarType::Real) => values.reals[i] = *x as f64,
+        (ParameterValue::Boolean(x), VarType::Boolean) => values.booleans[i] = *x,
+        (ParameterValue::String(x), VarType::String) => values.strings[i] = x.clone(),
+        (value, t) => return Err(format!("'{}' is a {t:?}, the set gives {value:?}", v.name)),
+    }
+    Ok(())
 }
 
 #[cfg(test)]
