@@ -446,16 +446,10 @@ fn crank_demo(fmu_path: &Path, engine: &Path, cycles: usize, out: &Path) -> Resu
     // Speed spectrum over the last cycle: bin k is engine order k/2 (a cycle is two revolutions).
     let w: Vec<f64> = last.iter().map(|r| r[col("crank_speed")] * rpm).collect();
     let mean = w.iter().sum::<f64>() / w.len() as f64;
-    let orders: Vec<(f64, f64)> = (1..=12)
-        .map(|k| {
-            let (mut re, mut im) = (0.0, 0.0);
-            for (j, x) in w.iter().enumerate() {
-                let a = 2.0 * std::f64::consts::PI * (k * j) as f64 / w.len() as f64;
-                re += (x - mean) * a.cos();
-                im -= (x - mean) * a.sin();
-            }
-            (k as f64 / 2.0, 2.0 * re.hypot(im) / w.len() as f64)
-        })
+    let orders: Vec<(f64, f64)> = tribodyn::master::engine::harmonics(&w, 12)
+        .into_iter()
+        .enumerate()
+        .map(|(k, a)| ((k + 1) as f64 / 2.0, a))
         .collect();
     plot::bars(
         &out.join(format!("crank_train_{tag}_speed_orders.png")),
