@@ -4,41 +4,18 @@ dependencies and solved at every communication point, not delayed by a step."""
 import csv
 import subprocess
 
-from conftest import REPO, TRIBODYN
-
-SSD = """<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="loop">
-  <ssd:System name="loop">
-    <ssd:Elements>
-      <ssd:Component name="p" source="JournalBearing.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="journal_x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="force_y" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-      <ssd:Component name="q" source="JournalBearing.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="journal_x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="force_y" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-    </ssd:Elements>
-    <ssd:Connections>
-      <ssd:Connection startElement="p" startConnector="force_y" endElement="q" endConnector="journal_x">
-        <ssc:LinearTransformation factor="2e-9" offset="5e-6"/>
-      </ssd:Connection>
-      <ssd:Connection startElement="q" startConnector="force_y" endElement="p" endConnector="journal_x">
-        <ssc:LinearTransformation factor="2e-9" offset="5e-6"/>
-      </ssd:Connection>
-    </ssd:Connections>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="0.01"/>
-</ssd:SystemStructureDescription>
-"""
-
-
 import pytest
+
+from conftest import REPO, TRIBODYN, ssd_text
+
+
+def two_element_loop(source, inputs, outputs, link, factor, offset, stop_time):
+    """Two instances p and q of one FMU, each one's output `link[0]` setting the other's input
+    `link[1]` through `factor · value + offset`."""
+    connectors = {**{c: "input" for c in inputs}, **{c: "output" for c in outputs}}
+    out, into = link
+    return ssd_text("loop", {"p": (source, connectors), "q": (source, connectors)},
+                    [("p", out, "q", into, factor, offset), ("q", out, "p", into, factor, offset)], stop_time=stop_time)
 
 
 @pytest.mark.parametrize("factor", [2e-9])
@@ -48,7 +25,7 @@ def test_a_loop_is_reported_and_solved(tmp_path, factor):
     # point each bearing's force is its force at the position the other's force sets (1e-6
     # relative; the exchange settles to 1e-12, a loop delayed by a step would be off by far more).
     ssd = tmp_path / "loop.ssd"
-    ssd.write_text(SSD.replace('factor="2e-9"', f'factor="{factor!r}"'))
+    ssd.write_text(two_element_loop("JournalBearing.fmu", ["journal_x"], ["force_y"], ("force_y", "journal_x"), factor, 5e-6, 0.01))
     out = tmp_path / "loop.csv"
     p = subprocess.run([str(TRIBODYN), "simulate", str(ssd), "--step", "1e-3", "--algorithm", "jacobi", "--output", str(out),
                         "--record", "p.force_y,q.force_y"], cwd=REPO, capture_output=True, text=True)
@@ -70,38 +47,6 @@ def test_a_loop_is_reported_and_solved(tmp_path, factor):
         assert abs(forces[2 * n + 1] - fq) <= 1e-6 * abs(fq), (n, forces[2 * n + 1], fq)
 
 
-STIFF = """<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="stiff">
-  <ssd:System name="stiff">
-    <ssd:Elements>
-      <ssd:Component name="p" source="OscillatorA.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="x2" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="x1" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="coupling_force" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-      <ssd:Component name="q" source="OscillatorA.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="x2" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="x1" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="coupling_force" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-    </ssd:Elements>
-    <ssd:Connections>
-      <ssd:Connection startElement="p" startConnector="coupling_force" endElement="q" endConnector="x2">
-        <ssc:LinearTransformation factor="0.05" offset="0.1"/>
-      </ssd:Connection>
-      <ssd:Connection startElement="q" startConnector="coupling_force" endElement="p" endConnector="x2">
-        <ssc:LinearTransformation factor="0.05" offset="0.1"/>
-      </ssd:Connection>
-    </ssd:Connections>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="0.05"/>
-</ssd:SystemStructureDescription>
-"""
 
 
 def test_a_stiff_loop_is_solved_with_the_interface_jacobian(tmp_path):
@@ -110,7 +55,7 @@ def test_a_stiff_loop_is_solved_with_the_interface_jacobian(tmp_path):
     # with the FMUs' directional derivatives (∂F/∂x2 = −kc) solves it. At every recorded point
     # both equations hold to 1e-9 N.
     ssd = tmp_path / "stiff.ssd"
-    ssd.write_text(STIFF)
+    ssd.write_text(two_element_loop("OscillatorA.fmu", ["x2"], ["x1", "coupling_force"], ("coupling_force", "x2"), 0.05, 0.1, 0.05))
     out = tmp_path / "stiff.csv"
     p = subprocess.run([str(TRIBODYN), "simulate", str(ssd), "--step", "1e-3", "--algorithm", "jacobi", "--output", str(out),
                         "--record", "p.x1,q.x1,p.coupling_force,q.coupling_force"], cwd=REPO, capture_output=True, text=True)
