@@ -54,10 +54,10 @@ impl Kind {
     }
 
     /// The friction output: a torque on the journal (bearings) or an axial force on the piston.
-    fn friction(self) -> (&'static str, &'static str, f64) {
+    fn friction(self) -> &'static str {
         match self {
-            Kind::Bearing | Kind::BearingOrbit => ("friction_torque", "N·m", 1.0),
-            Kind::Skirt | Kind::Rings => ("friction_force", "N", 1.0),
+            Kind::Bearing | Kind::BearingOrbit => "friction_torque",
+            Kind::Skirt | Kind::Rings => "friction_force",
         }
     }
 }
@@ -297,8 +297,7 @@ pub fn write(report: &Report, system: &System, loaded: &Loaded, run: &Run, out: 
             films.push(against(&format!("{}.{f}", c.name), 1e6)?);
         }
         power.push((c.name.clone(), against(&format!("{}.power_loss", c.name), 1.0)?));
-        let (friction, _, scale) = c.kind.friction();
-        let series = (c.name.clone(), against(&format!("{}.{friction}", c.name), scale)?);
+        let series = (c.name.clone(), against(&format!("{}.{}", c.name, c.kind.friction()), 1.0)?);
         match c.kind {
             Kind::Bearing | Kind::BearingOrbit => torques.push(series),
             _ => forces.push(series),
