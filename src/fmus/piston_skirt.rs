@@ -3,8 +3,8 @@
 
 use crate::fmi2::variables::concat;
 use crate::fmi2::{Context, Values, Variable};
-use crate::physics::piston_dynamics::{Integration, Liner, Piston, Primary, SecondaryMotion, SecondaryOutputs, SecondaryState, StepReport};
-use crate::physics::skirt::{LoadsMemory, SkirtFilmModel, SkirtLoads};
+use crate::physics::piston_dynamics::{FilmForces, Integration, Liner, Piston, Primary, SecondaryMotion, SecondaryOutputs, SecondaryState, StepReport};
+use crate::physics::skirt::{SkirtFilmModel, SkirtLoads, SkirtOperating, SkirtPosition};
 use crate::physics::skirt_film::SkirtFilm;
 
 /// Real value references: the piston and integration parameters, the film's, then the ports.
@@ -118,13 +118,16 @@ pub fn motion(v: &Values) -> Result<SecondaryMotion, String> {
 /// state, and the film with its warm start (the last solution it iterates from). The warm start
 /// belongs to the state ([`SkirtedPiston::state_values`]), so a step depends on the state and
 /// the inputs only (bit-exact FMU-state round trips); the outputs between steps leave it as it
-/// was, and a failed step puts it back. The loads of the state, once solved for its outputs,
-/// serve the first evaluation of the next step from memory.
+/// was, and a failed step puts it back. The outputs take the film loads the last step ended on
+/// (or, once the film sees other inputs, solved for them) for as long as the film sees the same
+/// position and operating point: inputs that act through the motion only (the primary
+/// acceleration, the con-rod angle) change the outputs without a film solution.
 #[derive(Clone)]
 pub struct SkirtedPiston {
     pub motion: SecondaryMotion,
     film: SkirtFilm,
-    memory: LoadsMemory,
+    /// The film loads the outputs report, with what the film saw for them.
+    reported: Option<(SkirtPosition, SkirtOperating, SkirtLoads)>,
     pub state: SecondaryState,
     crankcase_pressure: f64,
     liner_temperature: f64,
@@ -133,8 +136,9 @@ pub struct SkirtedPiston {
 }
 
 /// The mechanical part of [`SkirtedPiston::state_values`]: position and velocity (3 each), the
-/// proposed step, whether a Newton linearisation is kept, and its 18 terms.
-const MECHANICAL_STATE: usize = 7 + 1 + 18;
+/// proposed step, whether a Newton linearisation is kept, and its 18 terms, whether the film
+/// forces at the end of the last step are kept, and their 3 terms; the Newton iteration's rate.
+const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1;
 
 impl SkirtedPiston {
     pub fn new(v: &Values, context: &Context) -> Result<Self, String> {
@@ -149,11 +153,11 @@ impl SkirtedPiston {
             return Err(format!("liner_temperature must be finite and > 0 K, got {liner_temperature}"));
         }
         let state = motion.state_at(v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM));
-        Ok(SkirtedPiston { motion, film, memory: LoadsMemory::default(), state, crankcase_pressure, liner_temperature, last_report: StepReport::default() })
+        Ok(SkirtedPiston { motion, film, reported: None, state, crankcase_pressure, liner_temperature, last_report: StepReport::default() })
     }
 
     /// The state as numbers: the mechanical state (position, velocity, proposed step, the kept
-    /// linearisation), then the film's warm start.
+    /// linearisation, the film forces carried to the next step), then the film's warm start.
     pub fn state_values(&self) -> Vec<f64> {
         let s = &self.state;
         let mut x = s.position.to_vec();
@@ -161,6 +165,9 @@ impl SkirtedPiston {
         x.push(s.next_step);
         x.push(if s.linearisation.is_some() { 1.0 } else { 0.0 });
         x.extend(s.linearisation.unwrap_or([0.0; 18]));
+        x.push(if s.end_forces.is_some() { 1.0 } else { 0.0 });
+        x.extend(s.end_forces.unwrap_or_default().to_array());
+        x.push(s.newton_rate);
         x.extend(self.film.warm_start());
         x
     }
@@ -176,13 +183,14 @@ impl SkirtedPiston {
             return Err("a PistonSkirt state must be finite".into());
         }
         let linearisation = (x[7] != 0.0).then(|| std::array::from_fn(|k| x[8 + k]));
-        let state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation };
+        let end_forces = (x[26] != 0.0).then(|| FilmForces::from_array([x[27], x[28], x[29]]));
+        let state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation, end_forces, newton_rate: x[30] };
         let warm = &x[MECHANICAL_STATE..];
         if self.film.set_warm_start(warm).is_err() {
             self.film.set_warm_start(&[])?;
         }
         self.state = state;
-        self.memory.forget();
+        self.reported = None;
         Ok(())
     }
 
@@ -201,30 +209,39 @@ impl SkirtedPiston {
         }
     }
 
-    /// The outputs at the present state, from the loads of the step just taken or solved for
-    /// now (the film's warm start is left as it was).
-    pub fn outputs(&mut self, p: &Primary, loads: Option<SkirtLoads>) -> Result<SecondaryOutputs, String> {
-        if loads.is_some() {
-            return self.motion.outputs(&mut self.film, &self.state, p, loads);
-        }
-        let warm = self.film.warm_start();
-        let result = self.motion.outputs(&mut self.memory.on(&mut self.film), &self.state, p, None);
-        self.film.set_warm_start(&warm)?;
-        result
+    /// The outputs at the present state: from the film loads the last step ended on while the
+    /// film sees what it saw then, else solved for now (the film's warm start is left as it
+    /// was) and kept for the next call.
+    pub fn outputs(&mut self, p: &Primary) -> Result<SecondaryOutputs, String> {
+        let (position, operating) = self.motion.film_inputs(&self.state, p);
+        let loads = match self.reported {
+            Some((x, o, l)) if x == position && o == operating => l,
+            _ => {
+                let warm = self.film.warm_start();
+                let solved = self.film.loads(&position, &operating);
+                self.film.set_warm_start(&warm)?;
+                let l = solved?;
+                self.reported = Some((position, operating, l));
+                l
+            }
+        };
+        self.motion.outputs(&mut self.film, &self.state, p, Some(loads))
     }
 
     /// One step of `dt`; the state (and the film's warm start) changes only if the step succeeds.
-    pub fn advance(&mut self, p: &Primary, dt: f64) -> Result<SkirtLoads, String> {
+    /// Returns the outputs at the step's end.
+    pub fn advance(&mut self, p: &Primary, dt: f64) -> Result<SecondaryOutputs, String> {
         let warm = self.film.warm_start();
         let mut state = self.state;
-        match self.motion.advance(&mut self.memory.on(&mut self.film), &mut state, p, dt) {
+        match self.motion.advance(&mut self.film, &mut state, p, dt) {
             Ok((loads, report)) => {
                 self.state = state;
                 self.last_report = report;
-                Ok(loads)
+                let (position, operating) = self.motion.film_inputs(&self.state, p);
+                self.reported = Some((position, operating, loads));
+                self.outputs(p)
             }
             Err(e) => {
-                self.memory.forget();
                 self.film.set_warm_start(&warm)?;
                 Err(e)
             }
@@ -255,13 +272,64 @@ mod tests {
         for n in 0..30 {
             let p = primary(&read, n);
             let before = read.state_values();
-            read.outputs(&p, None).unwrap();
+            read.outputs(&p).unwrap();
             assert_eq!(read.state_values(), before, "the outputs left the warm start as it was (step {n})");
             let a = read.advance(&p, STEP).unwrap();
             let b = unread.advance(&p, STEP).unwrap();
             assert_eq!(a, b, "step {n}");
             assert_eq!(read.state_values(), unread.state_values(), "step {n}");
         }
+    }
+
+    #[test]
+    fn a_step_from_the_carried_film_forces_ends_where_a_step_from_a_fresh_start_does() {
+        // Along a run each step starts from the film forces carried from the last step's end
+        // (under that step's inputs). Taken afresh instead, the same step must end at the same
+        // state to within the Newton iteration's stop (0.1 × tolerance), and costs one film
+        // evaluation more, except where the Newton matrix is taken afresh (which evaluates the
+        // start anyway): at least 20 of 30 steps save one (measured 24; the two ends differ by
+        // at most 4e-11 m).
+        let mut s = piston();
+        let (mut saved, mut worst) = (0, 0.0f64);
+        for n in 0..40 {
+            let p = primary(&s, n);
+            let mut other = s.clone();
+            other.state.end_forces = None;
+            s.advance(&p, STEP).unwrap();
+            other.advance(&p, STEP).unwrap();
+            if n >= 10 {
+                saved += (s.last_report.film_evaluations < other.last_report.film_evaluations) as usize;
+                let (a, b) = (s.motion.film_inputs(&s.state, &p).0, other.motion.film_inputs(&other.state, &p).0);
+                worst = worst.max((a.e_top - b.e_top).abs()).max((a.e_bottom - b.e_bottom).abs());
+            }
+        }
+        assert!(worst < 0.1 * s.motion.integration.tolerance, "{worst:e} m");
+        assert!(saved >= 20, "{saved} of 30 steps saved an evaluation");
+    }
+
+    #[test]
+    fn the_loads_of_a_step_carry_its_force_and_moment_to_the_end_state() {
+        // A step ends one Newton correction past the film's last solution; it reports that
+        // solution with the lateral force and moment carried to the end state by the Newton
+        // matrix's linearisation. Against the film solved at the end state itself: this stiff
+        // film's force moves by ≈ 14 % of itself over one position tolerance (1e-8 m; so the
+        // uncorrected solution, up to one tolerance away, is off by up to 14 %), 1.4 % over the
+        // Newton stop. The corrected force and moment must agree to a third of that, 0.5 %
+        // of the force (measured 0.14 %); the films, not corrected, to 1e-3 (measured 1.6e-4).
+        let mut s = piston();
+        let (mut force, mut moment, mut film) = (0.0f64, 0.0f64, 0.0f64);
+        for n in 0..40 {
+            let p = primary(&s, n);
+            let o = s.advance(&p, STEP).unwrap().loads;
+            let (x, op) = s.motion.film_inputs(&s.state, &p);
+            let exact = s.film.clone().loads(&x, &op).unwrap();
+            let l = s.motion.piston.skirt_length;
+            force = force.max((o.force - exact.force).abs() / exact.force.abs().max(100.0));
+            moment = moment.max((o.moment - exact.moment).abs() / exact.force.abs().max(100.0) / l);
+            film = film.max((o.min_film_thrust - exact.min_film_thrust).abs() / exact.min_film_thrust);
+        }
+        assert!(force < 5e-3 && moment < 5e-3, "force {force:e}, moment {moment:e}");
+        assert!(film < 1e-3, "film {film:e}");
     }
 
     #[test]
@@ -275,7 +343,7 @@ mod tests {
             s.advance(&p, STEP).unwrap();
         }
         let p = primary(&s, 10);
-        let o = s.outputs(&p, None).unwrap();
+        let o = s.outputs(&p).unwrap();
         assert!(o.side_force > 500.0, "side force {}", o.side_force);
         // Quasi-static in the squeeze: the film carries most of the side load already.
         assert!(o.loads.force < -0.5 * o.side_force, "film force {} against a side force {}", o.loads.force, o.side_force);
@@ -304,6 +372,7 @@ mod tests {
             // (1e-4 of the peak pressure); Anderson mixing puts them far closer than that
             // (measured ≤ 2e-8 relative in force and friction), so 1e-6 is checked.
             let c = cold.advance(&p, STEP).unwrap();
+            let (a, c) = (a.loads, c.loads);
             assert!((a.force - c.force).abs() <= 1e-6 * a.force.abs(), "step {n}: force {} vs cold {}", a.force, c.force);
             assert!((a.friction_force - c.friction_force).abs() <= 1e-6 * a.friction_force.abs(), "step {n}: friction {} vs cold {}", a.friction_force, c.friction_force);
         }

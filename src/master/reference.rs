@@ -175,7 +175,7 @@ impl Engine {
                 let skirt_resources = loaded.fmus[i].directory.join("resources");
                 let mut skirt = Skirt { name: name.to_string(), piston: SkirtedPiston::new(&v, &Context { resources: Some(&skirt_resources) })?, loads: SkirtLoads::default() };
                 let p = skirt.primary(&train, &state, &Feedback::default());
-                skirt.loads = skirt.piston.outputs(&p, None)?.loads;
+                skirt.loads = skirt.piston.outputs(&p)?.loads;
                 Some(skirt)
             }
         };
@@ -299,8 +299,7 @@ impl Engine {
         }
         if let Some(k) = &mut self.skirt {
             let p = k.primary(&self.train, &self.crank, &f);
-            let loads = k.piston.advance(&p, h)?;
-            k.loads = k.piston.outputs(&p, Some(loads))?.loads;
+            k.loads = k.piston.advance(&p, h)?.loads;
         }
         if !self.crank.speed.is_finite() {
             return Err("reference: the crank train diverged".into());

@@ -38,8 +38,10 @@
 //! Newton matrix (see `euler`). A step is accepted when the estimate is within `tolerance` in
 //! position (m, at the skirt edges) and `tolerance / max_step` in velocity, and the next step is
 //! h·min(2, 0.9/√err) — so the steps shrink where the film squeezes fast (slap) and grow to
-//! `max_step` where the motion is quasi-static. One step costs typically two film evaluations,
-//! which is what the method is chosen for: the film dominates.
+//! `max_step` where the motion is quasi-static. A step costs typically one film evaluation,
+//! which is what the method is chosen for, the film dominating: it starts from the film forces
+//! the last step ended on, and Newton usually stops after one correction, at an iterate it
+//! does not evaluate again (its force and moment taken to it by the Newton linearisation).
 
 use super::skirt::{SkirtFilmModel, SkirtLoads, SkirtOperating, SkirtPosition};
 use nalgebra::{Matrix3, Vector3};
@@ -108,14 +110,61 @@ pub struct Primary {
 }
 
 /// State: piston (y, β), the built-in liner x_l, their rates; the step the error control
-/// proposes next and the Newton Jacobian's film part kept from the last step (∂G/∂v then
-/// ∂G/∂x, row-major), so that a step depends on nothing but this state and its inputs.
+/// proposes next, the Newton Jacobian's film part kept from the last step (∂G/∂v then
+/// ∂G/∂x, row-major) and the film's forces at this state under the inputs of the step that
+/// ended here (the next step's start, see `advance`), so that a step depends on nothing but
+/// this state and its inputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SecondaryState {
     pub position: [f64; 3],
     pub velocity: [f64; 3],
     pub next_step: f64,
     pub linearisation: Option<[f64; 18]>,
+    pub end_forces: Option<FilmForces>,
+    /// The Newton iteration's η = θ/(1 − θ) from its last measured contraction θ (`euler`).
+    pub newton_rate: f64,
+}
+
+/// The part of the film's loads the equations of motion take: lateral force, moment about
+/// the pin (with the friction's) and axial friction force.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FilmForces {
+    pub force: f64,
+    pub moment: f64,
+    pub friction: f64,
+}
+
+impl From<&SkirtLoads> for FilmForces {
+    fn from(l: &SkirtLoads) -> Self {
+        FilmForces { force: l.force, moment: l.moment, friction: l.friction_force }
+    }
+}
+
+impl FilmForces {
+    pub fn to_array(self) -> [f64; 3] {
+        [self.force, self.moment, self.friction]
+    }
+
+    pub fn from_array(a: [f64; 3]) -> Self {
+        FilmForces { force: a[0], moment: a[1], friction: a[2] }
+    }
+}
+
+/// An implicit step: the new state; the film's last solution (at the last Newton iterate, one
+/// correction short of the state) with its lateral force and moment carried over to the state
+/// to first order; the local error relative to the tolerance.
+struct Step {
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    loads: SkirtLoads,
+    error: f64,
+}
+
+/// The film at a step's start (x₀, v₀): evaluated under the step's inputs, or only its forces
+/// carried over from the end of the last `advance`, under that step's inputs.
+enum Start {
+    Fresh(SkirtLoads),
+    Carried(FilmForces),
 }
 
 /// What the model reports at one instant.
@@ -250,7 +299,13 @@ impl SecondaryMotion {
     pub fn state_at(&self, e_top: f64, e_bottom: f64) -> SecondaryState {
         let (a, l) = (self.piston.pin_to_skirt_top, self.piston.skirt_length);
         let beta = (e_top - e_bottom) / l;
-        SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step, linearisation: None }
+        SecondaryState { position: [e_top - a * beta, beta, 0.0], velocity: [0.0; 3], next_step: self.integration.max_step, linearisation: None, end_forces: None, newton_rate: 1.0 }
+    }
+
+    /// What the film sees at a state under these inputs: the skirt edges relative to the liner
+    /// and the operating point.
+    pub fn film_inputs(&self, state: &SecondaryState, p: &Primary) -> (SkirtPosition, SkirtOperating) {
+        (self.skirt(&Vector3::from(state.position), &Vector3::from(state.velocity), p), self.operating(p))
     }
 
     /// Skirt edges relative to the liner, from the piston and liner coordinates.
@@ -299,12 +354,12 @@ impl SecondaryMotion {
     }
 
     /// The generalised forces G (liner row: −F_s − c_l ẋ_l − k_l x_l; 0 without a liner).
-    fn forces(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads) -> Vector3<f64> {
+    fn forces(&self, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &FilmForces) -> Vector3<f64> {
         let s = &self.piston;
         let yg = s.cog_offset - s.pin_offset;
         let fg = self.gas_force(p);
         let inertia = p.piston_acceleration + s.gravity;
-        let f_ax = fg + loads.friction_force - (s.piston_mass + s.pin_mass) * inertia;
+        let f_ax = fg + loads.friction - (s.piston_mass + s.pin_mass) * inertia;
         let liner = if self.liner.mass > 0.0 { -loads.force - self.liner.damping * v[2] - self.liner.stiffness * x[2] } else { 0.0 };
         Vector3::new(
             loads.force - p.conrod_angle.tan() * f_ax,
@@ -363,7 +418,7 @@ impl SecondaryMotion {
         loads: &SkirtLoads,
         count: &mut usize,
     ) -> Result<Matrix3<f64>, String> {
-        let g0 = self.forces(x, v, p, loads);
+        let g0 = self.forces(x, v, p, &loads.into());
         // The film's length scale is its thickness where it has one, else the displacement.
         let pos = self.skirt(x, v, p);
         let films = [loads.min_film_thrust, loads.min_film_antithrust];
@@ -376,7 +431,7 @@ impl SecondaryMotion {
             let mut xp = *x;
             xp[j] += dx;
             let l = self.loads(film, &xp, v, p, count)?;
-            let g = self.forces(&xp, v, p, &l);
+            let g = self.forces(&xp, v, p, &(&l).into());
             for i in 0..2 {
                 k[(i, j)] = (g[i] - g0[i]) / dx;
             }
@@ -393,6 +448,17 @@ impl SecondaryMotion {
         Ok(k)
     }
 
+    /// The film at a step's start evaluated under the step's inputs, if it was carried over.
+    fn fresh<'s>(&self, film: &mut dyn SkirtFilmModel, start: &'s mut Start, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, count: &mut usize) -> Result<&'s SkirtLoads, String> {
+        if let Start::Carried(_) = start {
+            *start = Start::Fresh(self.loads(film, x, v, p, count)?);
+        }
+        match start {
+            Start::Fresh(l) => Ok(l),
+            Start::Carried(_) => unreachable!("just evaluated"),
+        }
+    }
+
     /// The film's linearisation (∂G/∂v, ∂G/∂x) at a state.
     fn linearise(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads, count: &mut usize) -> Result<Linearisation, String> {
         Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, loads, count)? })
@@ -405,9 +471,14 @@ impl SecondaryMotion {
     /// the step's start (x, v) — a state the film accepted, never an iterate, which may lie far
     /// outside the clearance when a stale J lets the iteration diverge — and the iteration
     /// restarts from the new predictor; if it then stops contracting, the step fails (the
-    /// caller retries it shorter). The iteration stops at the iterate whose correction is
-    /// below 0.1 × tolerance × h/max_step, so the loads returned are those of the state
-    /// returned.
+    /// caller retries it shorter). The iteration stops once the corrected iterate's estimated
+    /// error, η × correction with η = θ/(1 − θ) from the contraction θ (measured in this step,
+    /// else carried from the last), is below 0.1 × tolerance × h/max_step and the correction
+    /// itself below ten times that; the corrected iterate is the new state. The loads returned
+    /// are the film's last solution, one correction short of the state, with the lateral force
+    /// and moment taken to the state by the Newton linearisation. The start's film forces may
+    /// be carried over from the last step's inputs (`advance`); the refresh evaluates them
+    /// afresh, as its differences need.
     ///
     /// Local error: backward Euler's is ½h² ẍ in position, estimated as e_x = ½h (v' − v), and
     /// ½h² v⃛ in velocity, estimated against the explicit predictor as ½(v' − v − h a),
@@ -421,13 +492,18 @@ impl SecondaryMotion {
         film: &mut dyn SkirtFilmModel,
         x0: &Vector3<f64>,
         v0: &Vector3<f64>,
-        loads0: &SkirtLoads,
+        start: &mut Start,
         h: f64,
         p: &Primary,
         lin: &mut Linearisation,
+        rate: &mut f64,
         count: &mut usize,
-    ) -> Result<(Vector3<f64>, Vector3<f64>, SkirtLoads, f64), String> {
-        let g0 = &self.forces(x0, v0, p, loads0);
+    ) -> Result<Step, String> {
+        let start_forces = |start: &Start| match start {
+            Start::Fresh(l) => self.forces(x0, v0, p, &l.into()),
+            Start::Carried(f) => self.forces(x0, v0, p, f),
+        };
+        let mut g0 = start_forces(start);
         let cfg = &self.integration;
         let m = self.mass_matrix(p);
         // The iteration's own error is made per step, not per unit time: scaled by h/max_step it
@@ -455,14 +531,17 @@ impl SecondaryMotion {
             }
         };
         let mut lu = jacobian(&lin.damping, &lin.stiffness);
-        let predictor = |lu: &nalgebra::LU<f64, nalgebra::U3, nalgebra::U3>, lin: &Linearisation| -> Result<Vector3<f64>, String> { Ok(v0 + solve(lu, (g0 + lin.stiffness * v0 * h) * h)?) };
-        let mut v = predictor(&lu, lin)?;
+        let predictor = |lu: &nalgebra::LU<f64, nalgebra::U3, nalgebra::U3>, lin: &Linearisation, g0: &Vector3<f64>| -> Result<Vector3<f64>, String> { Ok(v0 + solve(lu, (g0 + lin.stiffness * v0 * h) * h)?) };
+        let mut v = predictor(&lu, lin, &g0)?;
         let mut last_size = f64::INFINITY;
         let mut refreshed = false;
+        // η = θ/(1 − θ) of the last measured contraction θ, let grow towards 1 from step to
+        // step so that an iteration that always stops at once is measured again now and then.
+        let mut eta = rate.max(1e-3).powf(0.8);
         for _ in 0..40 {
             let x = x0 + v * h;
             let loads = self.loads(film, &x, &v, p, count)?;
-            let g = self.forces(&x, &v, p, &loads);
+            let g = self.forces(&x, &v, p, &(&loads).into());
             // The film's damping comes with every evaluation: the Jacobian takes it at the
             // iterate, so a damping kept from a thinner or thicker film does not shrink or
             // stretch the corrections (a too stiff J made a step "converge" on its first,
@@ -476,7 +555,17 @@ impl SecondaryMotion {
                 lu = jacobian(&damping, &lin.stiffness);
                 let dv = solve(&lu, m * (v - v0) - g * h)?;
                 let size = (0..3).map(|i| (dv[i] * h * scale[i]).abs()).fold(0.0, f64::max);
-                if size <= tol {
+                if last_size.is_finite() && size < 0.99 * last_size {
+                    let theta = size / last_size;
+                    eta = theta / (1.0 - theta);
+                }
+                v -= dv;
+                // Converged when the corrected iterate's error, η × the correction, is below the
+                // stop (Hairer & Wanner, Solving ODEs II, §IV.8, eq. 8.10 ff.) and the correction
+                // itself within the local tolerance: the film's last solution, one correction
+                // short of the state, then describes the state to within that tolerance.
+                if eta * size <= tol && size <= 10.0 * tol {
+                    *rate = eta;
                     let e_x = (v - v0) * (0.5 * h);
                     let e_v = solve(&lu, m * (v - v0) - g0 * h)? * 0.5;
                     let vel_tol = cfg.tolerance / cfg.max_step;
@@ -485,9 +574,17 @@ impl SecondaryMotion {
                         err = err.max(e_x[i].abs() * scale[i] / cfg.tolerance);
                         err = err.max(e_v[i].abs() * scale[i] / vel_tol);
                     }
-                    return Ok((x, v, loads, err));
+                    // The lateral force and moment at the new state to first order, by the Newton
+                    // matrix's own linearisation: ΔG = −(∂G/∂v + h ∂G/∂x) dv (the stiff film's
+                    // force moves by far more over the correction than its other loads).
+                    let dg = -(damping + lin.stiffness * h) * dv;
+                    let mut loads = loads;
+                    loads.force += dg[0];
+                    loads.hydrodynamic_force += dg[0];
+                    loads.moment += dg[1];
+                    loads.hydrodynamic_moment += dg[1];
+                    return Ok(Step { position: x0 + v * h, velocity: v, loads, error: err });
                 }
-                v -= dv;
                 if refreshed && size >= last_size {
                     return Err(format!("the implicit step of the secondary motion does not contract (correction {size:.2e} m after {last_size:.2e} m, with the Jacobian of the step's start)"));
                 }
@@ -498,9 +595,11 @@ impl SecondaryMotion {
             // the step's start, and the iteration again from its predictor.
             if (moved || slow) && !refreshed {
                 refreshed = true;
+                let loads0 = self.fresh(film, start, x0, v0, p, count)?;
                 *lin = self.linearise(film, x0, v0, p, loads0, count)?;
+                g0 = start_forces(start);
                 lu = jacobian(&lin.damping, &lin.stiffness);
-                v = predictor(&lu, lin)?;
+                v = predictor(&lu, lin, &g0)?;
                 last_size = f64::INFINITY;
             }
         }
@@ -508,6 +607,13 @@ impl SecondaryMotion {
     }
 
     /// Advances the state over `dt` with the inputs held; returns the loads at the end.
+    ///
+    /// The first step starts from the film forces the state carries from the end of the last
+    /// `advance`, under that step's inputs: over one communication step the inputs move by a
+    /// step's worth, which the Newton iteration corrects like any other error of its predictor,
+    /// and the film evaluation at the start that only the predictor and the error estimate
+    /// would take is saved (a third of all on the standalone CRF450R skirt). A start without
+    /// carried forces or a kept linearisation is evaluated afresh.
     pub fn advance(
         &self,
         film: &mut dyn SkirtFilmModel,
@@ -527,19 +633,28 @@ impl SecondaryMotion {
         let mut t = 0.0;
         let proposed = state.next_step;
         let mut h = if cfg.fixed || proposed.is_nan() || proposed <= 0.0 { cfg.max_step } else { proposed.min(cfg.max_step) };
-        let mut loads = self.loads(film, &x, &v, p, count)?;
-        let mut lin = match &state.linearisation {
-            Some(a) => Linearisation::from_array(a),
-            None => self.linearise(film, &x, &v, p, &loads, count)?,
+        let (mut start, mut lin) = match (&state.linearisation, state.end_forces) {
+            (Some(a), Some(f)) => (Start::Carried(f), Linearisation::from_array(a)),
+            (kept, _) => {
+                let loads = self.loads(film, &x, &v, p, count)?;
+                let lin = match kept {
+                    Some(a) => Linearisation::from_array(a),
+                    None => self.linearise(film, &x, &v, p, &loads, count)?,
+                };
+                (Start::Fresh(loads), lin)
+            }
         };
+        let mut rate = state.newton_rate;
+        let mut solved = None;
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
-            match self.euler(film, &x, &v, &loads, step, p, &mut lin, count) {
-                Ok((xe, ve, end, err)) if cfg.fixed || err <= 1.0 => {
+            match self.euler(film, &x, &v, &mut start, step, p, &mut lin, &mut rate, count) {
+                Ok(Step { position, velocity, loads, error: err }) if cfg.fixed || err <= 1.0 => {
                     film.accept();
-                    x = xe;
-                    v = ve;
-                    loads = end;
+                    x = position;
+                    v = velocity;
+                    start = Start::Carried((&loads).into());
+                    solved = Some(loads);
                     t += step;
                     report.accepted += 1;
                     if !cfg.fixed {
@@ -548,7 +663,7 @@ impl SecondaryMotion {
                         h = if step < h && grow >= 1.0 { h } else { step * grow }.min(cfg.max_step);
                     }
                 }
-                Ok((_, _, _, err)) => {
+                Ok(Step { error: err, .. }) => {
                     report.rejected += 1;
                     h = step * (0.9 / err.sqrt()).clamp(0.1, 0.5);
                 }
@@ -561,17 +676,27 @@ impl SecondaryMotion {
                     if h < cfg.min_step {
                         return Err(format!("the secondary motion cannot be resolved with steps above {} s: {e}", cfg.min_step));
                     }
-                    lin = self.linearise(film, &x, &v, p, &loads, count)?;
+                    let loads = self.fresh(film, &mut start, &x, &v, p, count)?;
+                    lin = self.linearise(film, &x, &v, p, loads, count)?;
                 }
             }
             if h < cfg.min_step {
                 return Err(format!("the secondary motion needs steps below min_step = {} s", cfg.min_step));
             }
         }
+        let loads = match solved {
+            Some(l) => l,
+            None => *self.fresh(film, &mut start, &x, &v, p, count)?,
+        };
         state.position = x.into();
         state.velocity = v.into();
         state.next_step = h;
         state.linearisation = Some(lin.to_array());
+        state.end_forces = Some(match start {
+            Start::Carried(f) => f,
+            Start::Fresh(l) => (&l).into(),
+        });
+        state.newton_rate = rate;
         Ok((loads, report))
     }
 
@@ -594,7 +719,7 @@ impl SecondaryMotion {
             + 0.5 * s.piston_inertia * w * w;
         // Q_y at the accelerations of this state: M q̈ = G.
         let m = self.mass_matrix(p);
-        let g = self.forces(&x, &v, p, &loads);
+        let g = self.forces(&x, &v, p, &(&loads).into());
         let acc = m.lu().solve(&g).unwrap_or_else(Vector3::zeros);
         let f_ax = self.gas_force(p) + loads.friction_force - (s.piston_mass + s.pin_mass) * (p.piston_acceleration + s.gravity);
         let side = -p.conrod_angle.tan() * (f_ax + s.piston_mass * yg * acc[1]);
@@ -868,6 +993,27 @@ pub(crate) mod tests {
         assert!(worst < tol, "kept against fresh Jacobian: {worst:e} m (y = {:e} m)", fresh.position[0]);
     }
 
+    #[test]
+    fn a_quasi_static_step_costs_one_film_evaluation() {
+        // Sliding under a slowly swinging con-rod on the linear pads: the step starts from the
+        // film forces carried from the last one, and Newton stops after one correction of the
+        // predictor, the corrected iterate not evaluated again. So each communication step of
+        // one internal step costs exactly one film evaluation, where it cost two (start and
+        // predictor) or three (a second iteration).
+        let pis = piston();
+        let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1e-8, max_step: 2e-5, min_step: 1e-10, fixed: false } };
+        let mut film = SpringPads { stiffness: 1e7, damping: 1e3, above: pis.pin_to_skirt_top, below: pis.skirt_length - pis.pin_to_skirt_top };
+        let at = |n: usize| Primary { piston_velocity: 5.0, conrod_angle: 0.05 + 0.03 * (n as f64 * 2e-3).sin(), cylinder_pressure: 6e5, ..primary(6e5, 0.05, 0.0) };
+        let mut s = m.state_at(0.0, 0.0);
+        for n in 0..200 {
+            let (_, report) = m.advance(&mut film, &mut s, &at(n), 2e-5).unwrap();
+            if n >= 100 {
+                assert_eq!((report.accepted, report.film_evaluations), (1, 1), "step {n}");
+            }
+        }
+        assert!(s.position[0].abs() > 1e-6, "the piston moves: y = {}", s.position[0]);
+    }
+
     /// Over 20 ms of squeeze (samples every 0.1 ms) at this tolerance: the largest
     /// impulse–momentum residual m v − S t + C₀(1/h² − 1/h₀²) expressed as the film error that
     /// would explain it, δh = residual·h³/(2C₀), over the accepted steps × tolerance; the
@@ -980,7 +1126,7 @@ pub(crate) mod tests {
                 loads = m.advance(&mut film, &mut s, &p, 1e-3).unwrap().0;
             }
             let (x, v) = (Vector3::from(s.position), Vector3::from(s.velocity));
-            let g = m.forces(&x, &v, &p, &loads);
+            let g = m.forces(&x, &v, &p, &(&loads).into());
             let side = m.static_load(&p).0.abs();
             assert!(v[0].abs() + (v[1] * 0.027).abs() < 1e-7, "still moving: {v:?}");
             assert!(g[0].abs() < 1e-6 * side, "force residual {} of {side} N", g[0]);

@@ -109,13 +109,13 @@ impl Model for PistonSkirt {
         let mut model = PistonSkirt { piston: SkirtedPiston::new(v, context)? };
         // The start position must be one the film accepts (inside the clearance).
         let p = model.primary(v);
-        model.piston.outputs(&p, None).map_err(|e| format!("the initial skirt position: {e}"))?;
+        model.piston.outputs(&p).map_err(|e| format!("the initial skirt position: {e}"))?;
         Ok(model)
     }
 
     fn evaluate(&mut self, v: &mut Values, _time: f64) -> Result<(), ModelError> {
         let p = self.primary(v);
-        let o = self.piston.outputs(&p, None)?;
+        let o = self.piston.outputs(&p)?;
         self.write(v, &o);
         Ok(())
     }
@@ -124,8 +124,7 @@ impl Model for PistonSkirt {
         let p = self.primary(v);
         // A motion the integrator cannot resolve is a step to retry (smaller, or from an
         // earlier state); the state is left where the step began.
-        let loads = self.piston.advance(&p, step).map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
-        let o = self.piston.outputs(&p, Some(loads))?;
+        let o = self.piston.advance(&p, step).map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
         self.write(v, &o);
         Ok(())
     }
