@@ -266,6 +266,9 @@ pub struct SolveInfo {
     pub free_nodes: usize,
     /// Free nodes carrying pressure (full film) at the solution.
     pub pressurised: usize,
+    /// Linear solves that factored their matrix; the others substituted with the factor kept
+    /// from the last solve of the same matrix.
+    pub factorisations: usize,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -360,6 +363,10 @@ pub struct Reynolds {
     band: Band,
     /// `band` holds the LDLᵀ factor of the last Swift–Stieber active set.
     factor_ready: bool,
+    /// What that factor was made of (active set, conductances, diagonal), if `band` holds it:
+    /// a solve of the same matrix with new sources (a film whose density alone changed) only
+    /// substitutes.
+    factored: Option<Factored>,
     /// Half-resolution copy (every other column) for the cold-start guess.
     coarse: Option<Box<Reynolds>>,
 }
@@ -535,6 +542,7 @@ impl Reynolds {
             rhs: Vec::with_capacity(n),
             band: Band::default(),
             factor_ready: false,
+            factored: None,
             coarse: None,
         })
     }
@@ -1069,6 +1077,8 @@ impl Reynolds {
     /// by row where that gives the narrower band); returns (count,
     /// half-bandwidth).
     fn order_unknowns(&mut self, unknown: &[bool]) -> (usize, usize) {
+        // The ordering changes under a kept factor.
+        self.factored = None;
         let (nxn, nzn) = (self.nxn, self.nzn);
         self.cols.clear();
         let col_has = |i: usize| (0..nzn).any(|j| unknown[i * nzn + j]);
@@ -1164,6 +1174,7 @@ impl Reynolds {
         let tol_w = 1e-12 * bscale;
         let mut full = std::mem::take(&mut self.full);
         let mut iterations = 0;
+        let mut factorisations = 0;
         let mut cav = 0.0;
         let result = loop {
             if iterations == MAX_ACTIVE_SET_ITERATIONS {
@@ -1172,8 +1183,9 @@ impl Reynolds {
                 ));
             }
             iterations += 1;
-            if let Err(e) = self.solve_active(&full) {
-                break Err(e);
+            match self.solve_active(&full) {
+                Ok(factored) => factorisations += factored as usize,
+                Err(e) => break Err(e),
             }
             // Update: drop pressurised nodes with p < 0, add cavitated nodes
             // with a negative residual (fluid would be missing there).
@@ -1222,6 +1234,7 @@ impl Reynolds {
             iterations,
             free_nodes: self.free_count(),
             pressurised,
+            factorisations,
         })
     }
 
@@ -1305,35 +1318,41 @@ impl Reynolds {
     }
 
     /// p on the active set from A_AA p_A = b_A, p = 0 on the inactive free
-    /// nodes, p = p_fixed on fixed nodes.
-    fn solve_active(&mut self, full: &[bool]) -> Result<(), String> {
-        let (m, bw) = self.order_unknowns(full);
+    /// nodes, p = p_fixed on fixed nodes. Returns whether A_AA was factored (else
+    /// the factor of the last solve, of the same matrix bit for bit, was kept).
+    fn solve_active(&mut self, full: &[bool]) -> Result<bool, String> {
+        let kept = self.factored.as_ref().is_some_and(|f| f.describes(full, &self.g4, &self.diag));
+        // The ordering is a function of the active set alone: kept with the factor.
+        let (m, bw) = if kept { (self.order.len(), self.band.b) } else { self.order_unknowns(full) };
         // p_fixed is 0 on free nodes.
         self.p.copy_from_slice(&self.p_fixed);
         if m == 0 {
-            return Ok(());
+            return Ok(false);
         }
-        self.band.reset(m, bw);
         self.rhs.clear();
-        self.rhs.resize(m, 0.0);
-        for r in 0..m {
-            let k = self.order[r] as usize;
-            self.band.add(r, r, self.diag[k]);
-            self.rhs[r] = self.src[k];
-            // Symmetric: the factorisation reads the upper band only.
-            for d in 0..4 {
-                let c = self.idx[self.nbs[k][d] as usize];
-                if c != NONE && c as usize > r {
-                    self.band.add(r, c as usize, -self.g4[k][d]);
+        self.rhs.extend(self.order.iter().map(|&k| self.src[k as usize]));
+        if !kept {
+            self.factored = None;
+            self.band.reset(m, bw);
+            for r in 0..m {
+                let k = self.order[r] as usize;
+                self.band.add(r, r, self.diag[k]);
+                // Symmetric: the factorisation reads the upper band only.
+                for d in 0..4 {
+                    let c = self.idx[self.nbs[k][d] as usize];
+                    if c != NONE && c as usize > r {
+                        self.band.add(r, c as usize, -self.g4[k][d]);
+                    }
                 }
             }
+            self.band.factor_symmetric()?;
+            self.factored = Some(Factored::of(full, &self.g4, &self.diag));
         }
-        self.band.factor_symmetric()?;
         self.band.solve_symmetric(&mut self.rhs);
         for r in 0..m {
             self.p[self.order[r] as usize] = self.rhs[r];
         }
-        Ok(())
+        Ok(!kept)
     }
 
     // ----------------------------------------------------------------- //
@@ -1484,12 +1503,14 @@ impl Reynolds {
             iterations,
             free_nodes: m,
             pressurised,
+            factorisations: iterations,
         })
     }
 
     /// One linear solve of the JFO balance for the current partition: p is
     /// the unknown of a full node (θ = 1), θ of a cavitated one (p = 0).
     fn solve_partition(&mut self, m: usize, bw: usize, mode: Mode) -> Result<(), String> {
+        self.factored = None;
         self.band.reset(m, bw);
         self.rhs.clear();
         self.rhs.resize(m, 0.0);
@@ -1616,6 +1637,25 @@ impl Reynolds {
                 a * theta - b
             }
         }
+    }
+}
+
+/// The Swift–Stieber matrix A_AA a band factor was made of, bit for bit.
+#[derive(Clone, Debug)]
+struct Factored {
+    full: Vec<bool>,
+    g4: Vec<[f64; 4]>,
+    diag: Vec<f64>,
+}
+
+impl Factored {
+    fn of(full: &[bool], g4: &[[f64; 4]], diag: &[f64]) -> Self {
+        Factored { full: full.to_vec(), g4: g4.to_vec(), diag: diag.to_vec() }
+    }
+
+    fn describes(&self, full: &[bool], g4: &[[f64; 4]], diag: &[f64]) -> bool {
+        let bits = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        self.full == full && bits(&self.diag, diag) && bits(self.g4.as_flattened(), g4.as_flattened())
     }
 }
 
@@ -2107,6 +2147,26 @@ mod tests {
                 }
             }
         }
+    }
+
+    // 3b. A solve whose film differs from the last only in its sources (here the
+    //     speed: the Couette terms) keeps the factor of the last, and gives the
+    //     pressures of a fresh solve bit for bit (the pressures scale with U, so the
+    //     active set stays); a changed film is factored again.
+    #[test]
+    fn new_sources_alone_keep_the_factor_and_its_solution() {
+        let (r, c, u, eps) = (0.02, 20e-6, 4.0, 0.6);
+        let mut kept = long_bearing_kernel(360, r, c, eps, u);
+        assert!(kept.solve_reynolds().unwrap().factorisations >= 1);
+        kept.set_speed(2.0 * u).unwrap();
+        let info = kept.solve_reynolds().unwrap();
+        assert_eq!((info.iterations, info.factorisations), (1, 0), "{info:?}");
+        let mut fresh = long_bearing_kernel(360, r, c, eps, 2.0 * u);
+        fresh.solve_reynolds().unwrap();
+        assert!(kept.pressure().iter().zip(fresh.pressure()).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert!(kept.pressure().iter().any(|&p| p > 0.0));
+        kept.set_film_fn(|x, _| c * (1.0 - 0.5 * eps * (x / r).cos()), |_, _| 0.0).unwrap();
+        assert!(kept.solve_reynolds().unwrap().factorisations >= 1);
     }
 
     // 4. The same long bearing, mass-conserving: steady JFO equals the
