@@ -130,8 +130,9 @@ impl Model for PistonSkirt {
     }
 
     /// The piston and liner coordinates, their rates, the proposed next internal step, the
-    /// Newton Jacobian's 18 film terms (with a flag: none before the first step), then the
-    /// film's warm start (SkirtedPiston::state_values).
+    /// Newton Jacobian's 18 film terms and the film forces carried to the next step (each with
+    /// a flag: none before the first step), the Newton contraction rate, then the film's warm
+    /// start (SkirtedPiston::state_values).
     fn state(&self) -> Vec<f64> {
         self.piston.state_values()
     }
