@@ -104,9 +104,20 @@ pub struct Snapshot<M> {
     time: f64,
     start_time: f64,
     values: Values,
-    model: Option<M>,
+    model: Option<SavedModel<M>>,
     model_stale: bool,
     outputs_stale: bool,
+}
+
+/// The model in a snapshot. Taken from a live instance it is the model's state
+/// ([`Model::state`]) and the build it came from: restored into that build while the
+/// instance still has it, so a snapshot per macro step copies the state, not the model
+/// with its work buffers (a skirt film's band matrices). Read from bytes, a model built and
+/// checked there.
+#[derive(Clone)]
+enum SavedModel<M> {
+    State { build: u64, state: Vec<f64> },
+    Built(M),
 }
 
 const STATE_MAGIC: &[u8; 8] = b"TRIBODYN";
@@ -122,6 +133,8 @@ pub struct Instance<M: Model> {
     start_time: f64,
     values: Values,
     model: Option<M>,
+    /// Counts the models built; the present one is build `build`.
+    build: u64,
     /// A parameter changed since the model was built.
     model_stale: bool,
     /// An input or parameter changed since the outputs were computed.
@@ -166,6 +179,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             values: Values::from_table(M::info().variables),
             model: None,
+            build: 0,
             model_stale: true,
             outputs_stale: true,
             string_buffer: Vec::new(),
@@ -256,10 +270,16 @@ impl<M: Model> Instance<M> {
         if let Some(old) = &self.model {
             model.set_state(&old.state())?;
         }
-        self.model = Some(model);
+        self.install(model);
         self.model_stale = false;
         self.outputs_stale = true;
         Ok(())
+    }
+
+    /// A newly built model becomes the present one.
+    fn install(&mut self, model: M) {
+        self.model = Some(model);
+        self.build += 1;
     }
 
     fn refresh_outputs(&mut self) -> CallResult<()> {
@@ -475,7 +495,7 @@ impl<M: Model> Instance<M> {
             time: self.time,
             start_time: self.start_time,
             values: self.values.clone(),
-            model: self.model.clone(),
+            model: self.model.as_ref().map(|m| SavedModel::State { build: self.build, state: m.state() }),
             model_stale: self.model_stale,
             outputs_stale: self.outputs_stale,
         })
@@ -486,11 +506,30 @@ impl<M: Model> Instance<M> {
         if snapshot.guid != self.guid {
             return Err(format!("fmi2SetFMUstate: the state belongs to another model (GUID {})", snapshot.guid));
         }
+        // The model first (it may fail), then the rest.
+        match &snapshot.model {
+            None => self.model = None,
+            Some(SavedModel::Built(m)) => self.install(m.clone()),
+            Some(SavedModel::State { build, state }) => {
+                let present = if self.build == *build { self.model.take() } else { None };
+                match present {
+                    Some(mut m) => {
+                        let restored = m.set_state(state);
+                        self.model = Some(m);
+                        restored.map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+                    }
+                    None => {
+                        let mut m = M::new(&snapshot.values, &self.context()).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+                        m.set_state(state).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+                        self.install(m);
+                    }
+                }
+            }
+        }
         self.phase = snapshot.phase;
         self.time = snapshot.time;
         self.start_time = snapshot.start_time;
         self.values = snapshot.values.clone();
-        self.model = snapshot.model.clone();
         self.model_stale = snapshot.model_stale;
         self.outputs_stale = snapshot.outputs_stale;
         Ok(Outcome::Ok)
@@ -518,7 +557,11 @@ impl<M: Model> Instance<M> {
         put_len(&mut w, v.strings.len());
         v.strings.iter().for_each(|s| put_bytes(&mut w, s.as_bytes()));
         v.input_derivatives.iter().flatten().for_each(|x| w.extend_from_slice(&x.to_le_bytes()));
-        let state = snapshot.model.as_ref().map(|m| m.state()).unwrap_or_default();
+        let state = match &snapshot.model {
+            None => Vec::new(),
+            Some(SavedModel::State { state, .. }) => state.clone(),
+            Some(SavedModel::Built(m)) => m.state(),
+        };
         put_len(&mut w, state.len());
         state.iter().for_each(|x| w.extend_from_slice(&x.to_le_bytes()));
         Ok(w)
@@ -581,7 +624,7 @@ impl<M: Model> Instance<M> {
         let model = if has_model {
             let mut m = M::new(&values, &self.context()).map_err(|e| fail(&e))?;
             m.set_state(&state).map_err(|e| fail(&e))?;
-            Some(m)
+            Some(SavedModel::Built(m))
         } else {
             None
         };

@@ -422,7 +422,8 @@ pub fn check_unsupported_functions(lib: &Library, prefix: &str) {
     assert_eq!(time, 0.25e-3);
 }
 
-/// Restoring a state (in memory, or from bytes into another instance) replays bit for bit.
+/// Restoring a state (in memory, from bytes into another instance, or into a model built
+/// since the state was taken) replays bit for bit.
 pub fn check_state_round_trips(lib: &Library, d: &Drive, prefix: &str) {
     let i = Instance::initialized(lib, &format!("{prefix}_state_round_trip"));
     run(&i, d, 0, 7);
@@ -437,6 +438,13 @@ pub fn check_state_round_trips(lib: &Library, d: &Drive, prefix: &str) {
     assert_eq!(other.deserialize(&bytes, &mut restored), OK, "{:?}", other.log());
     assert_eq!(other.set_state(restored), OK);
     assert_eq!(run(&other, d, 7, 20), first, "restored from bytes in another instance");
+    // Into a model built since (the reset drops the one the state was taken from).
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.setup(), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.exit(), OK);
+    assert_eq!(i.set_state(state), OK, "{:?}", i.log());
+    assert_eq!(run(&i, d, 7, 20), first, "restored after a reset");
     assert_eq!(i.get_state(&mut state), OK, "overwriting a state in place");
     assert_eq!(i.free_state(&mut state), OK);
     assert_eq!(other.free_state(&mut restored), OK);
