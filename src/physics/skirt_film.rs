@@ -775,6 +775,21 @@ struct Scratch {
     new_deflection: Vec<f64>,
     dp: Vec<f64>,
     d_dhdt: Vec<f64>,
+    /// The flow and shear factors at each node's gap.
+    node_factors: Vec<NodeFactors>,
+}
+
+/// What a node's film takes of the Patir–Cheng factor table at its gap H = h/σ.
+#[derive(Clone, Copy, Debug, Default)]
+struct NodeFactors {
+    /// φ_x
+    pressure_flow: f64,
+    /// σ (h̄_T/σ + (V_rp − V_rl)/V Φ_s): the Couette thickness before the density.
+    couette: f64,
+    /// Φ, the squeeze factor.
+    normal_cdf: f64,
+    phi_f: f64,
+    phi_fs: f64,
 }
 
 /// The integrated loads of one panel.
@@ -845,7 +860,7 @@ impl SkirtFilm {
             converged_once: false,
         };
         let z = || vec![0.0; n];
-        let scratch = Scratch { h: z(), thinning: z(), dhdt: z(), mu_star: z(), phi: z(), shear: z(), squeeze_factor: z(), rho: z(), load: z(), new_deflection: z(), dp: z(), d_dhdt: z() };
+        let scratch = Scratch { h: z(), thinning: z(), dhdt: z(), mu_star: z(), phi: z(), shear: z(), squeeze_factor: z(), rho: z(), load: z(), new_deflection: z(), dp: z(), d_dhdt: z(), node_factors: vec![NodeFactors::default(); n] };
         let pressure_map = PressureMap::new(&params.lubricant, CELSIUS_ZERO_K + 100.0, params.compressible)?;
         Ok(SkirtFilm { pressure_map, params, layout: Layout { ni, nj, frac, height, cos }, compliance, compliance_full, panels: [panel(1.0), panel(-1.0)], last_iterations: 0, scratch })
     }
@@ -957,27 +972,37 @@ impl SkirtFilm {
             if let Some(q) = sc.h.iter().position(|h| !h.is_finite()) {
                 return Err(format!("skirt film: film gap is not finite at node {q} (position {pos:?})"));
             }
-            // Rheology at the state's pressure, flow factors at the current gap.
+            // Rheology at the state's pressure, flow factors at the current gap. A rigid skirt's
+            // gap is the same in every iteration: its Cross factors and flow factors are kept
+            // from the first, and only the density is taken anew.
+            let same_gap = iterations > 1 && !with_c;
             for q in 0..sc.h.len() {
                 let pq = panel.p_rheology[q];
                 let h = sc.h[q];
-                let rate = v_slide.abs() / h;
                 let rho = if par.compressible { map.density_ratio(&par.lubricant, t_liner, pq) } else { 1.0 };
                 sc.rho[q] = rho;
-                // µ_T S(γ̇): the reduced-pressure equation's viscosity (see PressureMap).
-                sc.thinning[q] = par.lubricant.shear_thinning_factor(t_liner, rate);
-                sc.mu_star[q] = map.mu_t * sc.thinning[q];
-                if par.flow_factors {
-                    let f = factors.row(h / sigma);
-                    sc.phi[q] = f[factor::PRESSURE_FLOW];
-                    // Couette thickness ρ̂ (h̄_T + σ(V_rp − V_rl)Φ_s) − h, on the node; faces below.
-                    sc.shear[q] = rho * sigma * (f[factor::MEAN_GAP] + shear_share * f[factor::SHEAR_FLOW]) - h;
-                    sc.squeeze_factor[q] = rho * f[factor::NORMAL_CDF];
-                } else {
-                    sc.phi[q] = 1.0;
-                    sc.shear[q] = (rho - 1.0) * h;
-                    sc.squeeze_factor[q] = rho;
+                if !same_gap {
+                    // µ_T S(γ̇): the reduced-pressure equation's viscosity (see PressureMap).
+                    sc.thinning[q] = par.lubricant.shear_thinning_factor(t_liner, v_slide.abs() / h);
+                    sc.mu_star[q] = map.mu_t * sc.thinning[q];
+                    sc.node_factors[q] = if par.flow_factors {
+                        let f = factors.row(h / sigma);
+                        NodeFactors {
+                            pressure_flow: f[factor::PRESSURE_FLOW],
+                            couette: sigma * (f[factor::MEAN_GAP] + shear_share * f[factor::SHEAR_FLOW]),
+                            normal_cdf: f[factor::NORMAL_CDF],
+                            phi_f: f[factor::PHI_F],
+                            phi_fs: f[factor::PHI_FS],
+                        }
+                    } else {
+                        NodeFactors { pressure_flow: 1.0, couette: h, normal_cdf: 1.0, phi_f: 1.0, phi_fs: 0.0 }
+                    };
+                    sc.phi[q] = sc.node_factors[q].pressure_flow;
                 }
+                let f = &sc.node_factors[q];
+                // Couette thickness ρ̂ (h̄_T + σ(V_rp − V_rl)Φ_s) − h, on the node; faces below.
+                sc.shear[q] = rho * f.couette - h;
+                sc.squeeze_factor[q] = rho * f.normal_cdf;
                 sc.dhdt[q] *= sc.squeeze_factor[q];
             }
             // Node values of the shear-flow thickness → east faces (mean of the two nodes).
@@ -1062,9 +1087,8 @@ impl SkirtFilm {
             panel.dp_dq[q] = map.slope_given(&par.lubricant, t_liner, panel.p[q], factor);
             // Shear-stress factors φ_f, φ_fs at the node and φ_fp on its east x-face.
             panel.shear_factors[q] = if par.flow_factors {
-                let s = factors.row(sc.h[q] / sigma);
-                let e = (q + nj).min(n - 1);
-                [s[factor::PHI_F], s[factor::PHI_FS], factors.row(0.5 * (sc.h[q] + sc.h[e]) / sigma)[factor::PHI_FP]]
+                let (s, e) = (&sc.node_factors[q], (q + nj).min(n - 1));
+                [s.phi_f, s.phi_fs, factors.row(0.5 * (sc.h[q] + sc.h[e]) / sigma)[factor::PHI_FP]]
             } else {
                 [1.0, 0.0, 1.0]
             };
