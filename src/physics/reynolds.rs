@@ -363,10 +363,10 @@ pub struct Reynolds {
     band: Band,
     /// `band` holds the LDLᵀ factor of the last Swift–Stieber active set.
     factor_ready: bool,
-    /// What that factor was made of (active set, conductances, diagonal), if `band` holds it:
-    /// a solve of the same matrix with new sources (a film whose density alone changed) only
-    /// substitutes.
-    factored: Option<Factored>,
+    /// The active set of that factor, while `band` holds it and the conductances are still
+    /// those it was made of (a `prepare` that changes one drops it): a solve of the same
+    /// matrix with new sources (a film whose density alone changed) only substitutes.
+    factored: Option<Vec<bool>>,
     /// Half-resolution copy (every other column) for the cold-start guess.
     coarse: Option<Box<Reynolds>>,
 }
@@ -986,7 +986,7 @@ impl Reynolds {
             return Err("Reynolds: set_film must be called before solving".into());
         }
         self.factor_ready = false;
-        face_coefficients(
+        let changed = face_coefficients(
             FaceInput {
                 nb: &self.nb,
                 nbs: &self.nbs,
@@ -1016,6 +1016,9 @@ impl Reynolds {
                 src: &mut self.src,
             },
         );
+        if changed {
+            self.factored = None;
+        }
         if !self.edges_valid {
             self.edges.clear();
             for k in 0..self.len() {
@@ -1321,7 +1324,7 @@ impl Reynolds {
     /// nodes, p = p_fixed on fixed nodes. Returns whether A_AA was factored (else
     /// the factor of the last solve, of the same matrix bit for bit, was kept).
     fn solve_active(&mut self, full: &[bool]) -> Result<bool, String> {
-        let kept = self.factored.as_ref().is_some_and(|f| f.describes(full, &self.g4, &self.diag));
+        let kept = self.factored.as_deref() == Some(full);
         // The ordering is a function of the active set alone: kept with the factor.
         let (m, bw) = if kept { (self.order.len(), self.band.b) } else { self.order_unknowns(full) };
         // p_fixed is 0 on free nodes.
@@ -1346,7 +1349,7 @@ impl Reynolds {
                 }
             }
             self.band.factor_symmetric()?;
-            self.factored = Some(Factored::of(full, &self.g4, &self.diag));
+            self.factored = Some(full.to_vec());
         }
         self.band.solve_symmetric(&mut self.rhs);
         for r in 0..m {
@@ -1640,25 +1643,6 @@ impl Reynolds {
     }
 }
 
-/// The Swift–Stieber matrix A_AA a band factor was made of, bit for bit.
-#[derive(Clone, Debug)]
-struct Factored {
-    full: Vec<bool>,
-    g4: Vec<[f64; 4]>,
-    diag: Vec<f64>,
-}
-
-impl Factored {
-    fn of(full: &[bool], g4: &[[f64; 4]], diag: &[f64]) -> Self {
-        Factored { full: full.to_vec(), g4: g4.to_vec(), diag: diag.to_vec() }
-    }
-
-    fn describes(&self, full: &[bool], g4: &[[f64; 4]], diag: &[f64]) -> bool {
-        let bits = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
-        self.full == full && bits(&self.diag, diag) && bits(self.g4.as_flattened(), g4.as_flattened())
-    }
-}
-
 fn is_pressure(b: Boundary) -> bool {
     matches!(b, Boundary::Pressure { .. })
 }
@@ -1875,8 +1859,11 @@ struct FaceOutput<'a> {
 /// Face conductances g = h_f³ (φ_a + φ_b)/24 · length/spacing (φ = 1/µ, so
 /// (φ_a + φ_b)/24 = 1/(12µ_f) with the harmonic-mean viscosity; each φ times
 /// the node's Patir–Cheng flow factor), Couette coefficients
-/// c = (U/2)(h_f + h_s) · length, and the per-node tables.
-fn face_coefficients(i: FaceInput, o: FaceOutput) {
+/// c = (U/2)(h_f + h_s) · length, and the per-node tables. Returns whether any node's
+/// conductances changed, bit for bit (else the matrix of the Swift–Stieber system is the
+/// one it was, and only its sources are new).
+fn face_coefficients(i: FaceInput, o: FaceOutput) -> bool {
+    let mut changed = false;
     let n = i.h.len();
     for (col, chunk) in i.nb.chunks_exact(i.nzn).enumerate() {
         for (j, nbk) in chunk.iter().enumerate() {
@@ -1912,12 +1899,14 @@ fn face_coefficients(i: FaceInput, o: FaceOutput) {
             if has[1] { o.cx[k] } else { 0.0 },
         ];
         let b0 = -c[0] - c[1] - i.area[k] * i.dhdt[k];
+        changed |= (0..4).any(|d| g[d].to_bits() != o.g4[k][d].to_bits());
         o.g4[k] = g;
         o.c2[k] = c;
         o.diag[k] = g[0] + g[1] + g[2] + g[3];
         o.src0[k] = b0;
         o.src[k] = b0;
     }
+    changed
 }
 
 #[cfg(test)]
