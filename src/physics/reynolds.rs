@@ -1807,23 +1807,12 @@ fn ldlt_band_solve(a: &[f64], inv: &[f64], x: &mut [f64], n: usize, b: usize) {
     for i in (0..n).rev() {
         let len = (n - i - 1).min(b);
         let row = &a[i * w + b + 1..i * w + b + 1 + len];
-        x[i] -= dot4(row, &x[i + 1..i + 1 + len]) * inv[i];
-    }
-}
-
-/// Σ aᵢbᵢ in four interleaved partial sums, which the compiler can keep in vector registers
-/// (a single running sum fixes the order of the additions and stays scalar).
-#[inline]
-fn dot4(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
+        let mut s = 0.0;
+        for (u, xc) in row.iter().zip(&x[i + 1..i + 1 + len]) {
+            s += u * xc;
         }
+        x[i] -= s * inv[i];
     }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 struct FaceInput<'a> {
