@@ -45,10 +45,10 @@ def test_fmpy_validates_and_the_ports_are_the_design_names(skirt_fmu):
     assert missing == [], missing
 
 
-def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=()):
+def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(), crank_overrides=()):
     """CrankTrain (fmpy) for the set `engine` from `lead_deg` before firing TDC through one
     full cycle, outputs every `step_deg` of crank angle at the set's speed; then PistonSkirt
-    (fmpy) with the set `<engine>_piston_skirt` (and `skirt_overrides`) driven by those outputs as its
+    (fmpy, with `crank_overrides`) with the set `<engine>_piston_skirt` (and `skirt_overrides`) driven by those outputs as its
     input table. The first `lead_deg` let the secondary motion settle from the centred start.
     Returns the crank result, the skirt result and the mask of the full cycle. Row i of the
     skirt result is the end of the step from row i − 1, over which the inputs of row i − 1
@@ -57,7 +57,7 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
     omega = values["initial_speed"]
     interval = math.radians(step_deg) / omega
     stop = math.radians(720.0 + lead_deg) / omega
-    crank_values = dict(values, initial_crank_angle=-math.radians(lead_deg))
+    crank_values = dict(values, initial_crank_angle=-math.radians(lead_deg), **dict(crank_overrides))
     names = ["cycle_angle", "piston_position", "piston_velocity", "piston_acceleration",
              "conrod_angle", "cylinder_pressure", "side_force"]
     crank = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=stop, step_size=interval,
@@ -129,7 +129,8 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # (a closed form). The paper's ≈ 300 N peak is not met: with the set's 30 N·m load the
     # indicated mean pressure is ≈ 8 bar and the peak pressure 42 bar, and the side force peaks
     # at ≈ 1.5 kN (1.27 kN in the CrankTrain, whose 2 kg con-rod's inertia carries part); the
-    # motored E6 (16.5 bar) gives ≈ 290 N — the paper's figure fits a far lighter gas load.
+    # motored E6 (16.5 bar) gives ≈ 330 N (next test) — the paper's figure fits a far lighter
+    # gas load.
     crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6")
     a = angle_deg(crank)
     near = cycle & (np.abs(a) < 30.0)
@@ -146,6 +147,20 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     held = cycle[1:]
     assert np.abs(skirt["side_force"][1:][held] - side[:-1][held]).max() < 0.02 * peak
     assert 1.2e3 < peak < 1.8e3, peak
+
+
+def test_the_motored_ricardo_e6_side_force_peaks_near_the_papers_300_n(skirt_fmu):
+    # The paper's ≈ 300 N peak fits a light gas load (above). Motored (pressure_model 2: the
+    # trapped charge compressed and expanded, no fuel), the E6 skirt's side force peaks within
+    # 25 % of 300 N: the paper's figure is read off a plot, and the set's compression ratio and
+    # the piston's inertia share are partly assumed (measured 327 N at a 16.5 bar peak; the
+    # CrankTrain's own side force, with the con-rod's mass, 470 N). It is the two-force
+    # con-rod's balance of the CrankTrain outputs, as above: this checks the load case, not a
+    # fitted constant.
+    crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6", crank_overrides={"pressure_model": 2}.items())
+    peak = np.abs(skirt["side_force"][cycle]).max()
+    assert crank["cylinder_pressure"][cycle].max() < 25e5, crank["cylinder_pressure"][cycle].max()
+    assert 225.0 < peak < 375.0, peak
 
 
 def test_research_diesel_skirt_rides_its_clearance_without_contact(skirt_fmu):
