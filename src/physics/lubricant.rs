@@ -436,6 +436,10 @@ impl Lubricant {
     /// temperature evaluates it once, not per node).
     pub fn pressure_factor_given(&self, mu_t: f64, p_pa: f64) -> f64 {
         let p = ambient_floor(p_pa);
+        // Every law is 1 at ambient exactly (the cavitated nodes of a film: half its nodes).
+        if p == 0.0 {
+            return 1.0;
+        }
         match self.pressure_law {
             PressureViscosity::None => {
                 if p.is_nan() {
