@@ -555,9 +555,11 @@ impl SecondaryMotion {
                 lu = jacobian(&damping, &lin.stiffness);
                 let dv = solve(&lu, m * (v - v0) - g * h)?;
                 let size = (0..3).map(|i| (dv[i] * h * scale[i]).abs()).fold(0.0, f64::max);
-                if last_size.is_finite() && size < 0.99 * last_size {
+                if last_size.is_finite() {
+                    // A correction that does not contract ends no iteration (Hairer & Wanner's
+                    // θ ≥ 1 test); it refreshes the linearisation below or fails the step.
                     let theta = size / last_size;
-                    eta = theta / (1.0 - theta);
+                    eta = if theta < 0.99 { theta / (1.0 - theta) } else { f64::INFINITY };
                 }
                 v -= dv;
                 // Converged when the corrected iterate's error, η × the correction, is below the
@@ -666,6 +668,9 @@ impl SecondaryMotion {
                 Ok(Step { error: err, .. }) => {
                     report.rejected += 1;
                     h = step * (0.9 / err.sqrt()).clamp(0.1, 0.5);
+                    // The error estimate takes the start's forces: carried over from the last
+                    // inputs, their change would stay in every shorter retry's estimate.
+                    self.fresh(film, &mut start, &x, &v, p, count)?;
                 }
                 Err(e) => {
                     if cfg.fixed {
