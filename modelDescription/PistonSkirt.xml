@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{13c6d8f0-1ae9-ab32-4564-167dc9718757}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{f931b7f5-10d5-6593-bb1f-ed958be569b6}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.2.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonSkirt" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">

@@ -119,15 +119,17 @@ pub fn motion(v: &Values) -> Result<SecondaryMotion, String> {
 /// belongs to the state ([`SkirtedPiston::state_values`]), so a step depends on the state and
 /// the inputs only (bit-exact FMU-state round trips); the outputs between steps leave it as it
 /// was, and a failed step puts it back. The outputs take the film loads the last step ended on
-/// (or, once the film sees other inputs, solved for them) for as long as the film sees the same
-/// position and operating point: inputs that act through the motion only (the primary
-/// acceleration, the con-rod angle) change the outputs without a film solution.
+/// while the film sees what it saw then (inputs that act through the motion only, the primary
+/// acceleration and the con-rod angle, change the outputs without a film solution), else the
+/// film solved at the state for what it sees now; both depend on the state and the inputs only.
 #[derive(Clone)]
 pub struct SkirtedPiston {
     pub motion: SecondaryMotion,
     film: SkirtFilm,
-    /// The film loads the outputs report, with what the film saw for them.
-    reported: Option<(SkirtPosition, SkirtOperating, SkirtLoads)>,
+    /// The film loads the last step ended on, with what the film saw (part of the state).
+    step_loads: Option<Seen>,
+    /// The film solved at the state for other inputs, kept for the next call.
+    solved: Option<Seen>,
     pub state: SecondaryState,
     crankcase_pressure: f64,
     liner_temperature: f64,
@@ -135,10 +137,59 @@ pub struct SkirtedPiston {
     pub last_report: StepReport,
 }
 
+/// Film loads with what the film saw for them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Seen {
+    position: SkirtPosition,
+    operating: SkirtOperating,
+    loads: SkirtLoads,
+}
+
+impl Seen {
+    const LEN: usize = 4 + 3 + 18;
+
+    fn sees(&self, position: &SkirtPosition, operating: &SkirtOperating) -> bool {
+        self.position == *position && self.operating == *operating
+    }
+
+    fn to_values(self, x: &mut Vec<f64>) {
+        let (p, o, l) = (self.position, self.operating, self.loads);
+        x.extend([p.e_top, p.e_bottom, p.v_top, p.v_bottom, o.sliding_speed, o.liner_temperature, o.cylinder_pressure]);
+        x.extend([l.force, l.hydrodynamic_force, l.asperity_force, l.moment, l.hydrodynamic_moment, l.asperity_moment, l.friction_force, l.friction_moment]);
+        x.extend([l.normal_force_thrust, l.normal_force_antithrust, l.min_film_thrust, l.min_film_antithrust, l.max_pressure, l.power_loss]);
+        x.extend(l.damping.concat());
+    }
+
+    fn from_values(x: &[f64; Self::LEN]) -> Self {
+        Seen {
+            position: SkirtPosition { e_top: x[0], e_bottom: x[1], v_top: x[2], v_bottom: x[3] },
+            operating: SkirtOperating { sliding_speed: x[4], liner_temperature: x[5], cylinder_pressure: x[6] },
+            loads: SkirtLoads {
+                force: x[7],
+                hydrodynamic_force: x[8],
+                asperity_force: x[9],
+                moment: x[10],
+                hydrodynamic_moment: x[11],
+                asperity_moment: x[12],
+                friction_force: x[13],
+                friction_moment: x[14],
+                normal_force_thrust: x[15],
+                normal_force_antithrust: x[16],
+                min_film_thrust: x[17],
+                min_film_antithrust: x[18],
+                max_pressure: x[19],
+                power_loss: x[20],
+                damping: [[x[21], x[22]], [x[23], x[24]]],
+            },
+        }
+    }
+}
+
 /// The mechanical part of [`SkirtedPiston::state_values`]: position and velocity (3 each), the
 /// proposed step, whether a Newton linearisation is kept, and its 18 terms, whether the film
-/// forces at the end of the last step are kept, and their 3 terms; the Newton iteration's rate.
-const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1;
+/// forces at the end of the last step are kept, and their 3 terms; the Newton iteration's rate;
+/// whether the loads the last step ended on are kept, and what they are (`Seen`).
+const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1 + 1 + Seen::LEN;
 
 impl SkirtedPiston {
     pub fn new(v: &Values, context: &Context) -> Result<Self, String> {
@@ -153,11 +204,12 @@ impl SkirtedPiston {
             return Err(format!("liner_temperature must be finite and > 0 K, got {liner_temperature}"));
         }
         let state = motion.state_at(v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM));
-        Ok(SkirtedPiston { motion, film, reported: None, state, crankcase_pressure, liner_temperature, last_report: StepReport::default() })
+        Ok(SkirtedPiston { motion, film, step_loads: None, solved: None, state, crankcase_pressure, liner_temperature, last_report: StepReport::default() })
     }
 
     /// The state as numbers: the mechanical state (position, velocity, proposed step, the kept
-    /// linearisation, the film forces carried to the next step), then the film's warm start.
+    /// linearisation, the film forces carried to the next step, the loads it ended on), then
+    /// the film's warm start.
     pub fn state_values(&self) -> Vec<f64> {
         let s = &self.state;
         let mut x = s.position.to_vec();
@@ -168,6 +220,11 @@ impl SkirtedPiston {
         x.push(if s.end_forces.is_some() { 1.0 } else { 0.0 });
         x.extend(s.end_forces.unwrap_or_default().to_array());
         x.push(s.newton_rate);
+        x.push(if self.step_loads.is_some() { 1.0 } else { 0.0 });
+        match self.step_loads {
+            Some(seen) => seen.to_values(&mut x),
+            None => x.extend([0.0; Seen::LEN]),
+        }
         x.extend(self.film.warm_start());
         x
     }
@@ -185,12 +242,14 @@ impl SkirtedPiston {
         let linearisation = (x[7] != 0.0).then(|| std::array::from_fn(|k| x[8 + k]));
         let end_forces = (x[26] != 0.0).then(|| FilmForces::from_array([x[27], x[28], x[29]]));
         let state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation, end_forces, newton_rate: x[30] };
+        let step_loads = (x[31] != 0.0).then(|| Seen::from_values(x[32..32 + Seen::LEN].try_into().expect("within MECHANICAL_STATE")));
         let warm = &x[MECHANICAL_STATE..];
         if self.film.set_warm_start(warm).is_err() {
             self.film.set_warm_start(&[])?;
         }
         self.state = state;
-        self.reported = None;
+        self.step_loads = step_loads;
+        self.solved = None;
         Ok(())
     }
 
@@ -210,19 +269,21 @@ impl SkirtedPiston {
     }
 
     /// The outputs at the present state: from the film loads the last step ended on while the
-    /// film sees what it saw then, else solved for now (the film's warm start is left as it
-    /// was) and kept for the next call.
+    /// film sees what it saw then, else from the film solved at the state for what it sees now
+    /// (from the same warm start, which is left as it was: a pure function of state and inputs,
+    /// kept for the next call).
     pub fn outputs(&mut self, p: &Primary) -> Result<SecondaryOutputs, String> {
         let (position, operating) = self.motion.film_inputs(&self.state, p);
-        let loads = match self.reported {
-            Some((x, o, l)) if x == position && o == operating => l,
+        let loads = match (self.step_loads, self.solved) {
+            (Some(seen), _) if seen.sees(&position, &operating) => seen.loads,
+            (_, Some(seen)) if seen.sees(&position, &operating) => seen.loads,
             _ => {
                 let warm = self.film.warm_start();
                 let solved = self.film.loads(&position, &operating);
                 self.film.set_warm_start(&warm)?;
-                let l = solved?;
-                self.reported = Some((position, operating, l));
-                l
+                let loads = solved?;
+                self.solved = Some(Seen { position, operating, loads });
+                loads
             }
         };
         self.motion.outputs(&mut self.film, &self.state, p, Some(loads))
@@ -238,7 +299,8 @@ impl SkirtedPiston {
                 self.state = state;
                 self.last_report = report;
                 let (position, operating) = self.motion.film_inputs(&self.state, p);
-                self.reported = Some((position, operating, loads));
+                self.step_loads = Some(Seen { position, operating, loads });
+                self.solved = None;
                 self.outputs(p)
             }
             Err(e) => {
@@ -330,6 +392,29 @@ mod tests {
         }
         assert!(force < 5e-3 && moment < 5e-3, "force {force:e}, moment {moment:e}");
         assert!(film < 1e-3, "film {film:e}");
+    }
+
+    #[test]
+    fn the_outputs_depend_on_the_state_and_the_inputs_only() {
+        // After a step the outputs at its inputs are the step's (the film's last solution, its
+        // force and moment taken to the state); at other film inputs, the film solved at the
+        // state. Back at the step's inputs, and in a copy restored from the state's numbers,
+        // the step's outputs again, bit for bit.
+        let mut s = piston();
+        for n in 0..12 {
+            let p = primary(&s, n);
+            s.advance(&p, STEP).unwrap();
+        }
+        let p = primary(&s, 11);
+        let first = s.outputs(&p).unwrap();
+        let other = Primary { piston_velocity: p.piston_velocity + 0.5, ..p };
+        let moved = s.outputs(&other).unwrap();
+        assert_ne!(moved.loads.friction_force, first.loads.friction_force);
+        assert_eq!(s.outputs(&p).unwrap(), first);
+        let mut restored = piston();
+        restored.set_state_values(&s.state_values()).unwrap();
+        assert_eq!(restored.outputs(&p).unwrap(), first);
+        assert_eq!(restored.outputs(&other).unwrap(), moved);
     }
 
     #[test]

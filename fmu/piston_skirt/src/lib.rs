@@ -51,7 +51,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "PistonSkirt",
     model_name: "PistonSkirt",
     description: "Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out",
-    version: "0.1.0",
+    version: "0.2.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02823529411764706, step_size: 2e-5 },
     documentation: include_str!("../documentation.html"),
@@ -107,8 +107,10 @@ impl Model for PistonSkirt {
 
     fn new(v: &Values, context: &Context) -> Result<Self, String> {
         let mut model = PistonSkirt { piston: SkirtedPiston::new(v, context)? };
-        // The start position must be one the film accepts (inside the clearance).
-        let p = model.primary(v);
+        // The start position must be one the film accepts (inside the clearance), checked with
+        // the liner at rest: the model is also built to restore a state, whose position and
+        // inputs replace the start and its inputs.
+        let p = model.piston.primary(v.real(vr::PISTON_VELOCITY), v.real(vr::PISTON_ACCELERATION), v.real(vr::CONROD_ANGLE), v.real(vr::CYLINDER_PRESSURE), [0.0, 0.0]);
         model.piston.outputs(&p).map_err(|e| format!("the initial skirt position: {e}"))?;
         Ok(model)
     }
