@@ -133,7 +133,8 @@ pub struct Instance<M: Model> {
     start_time: f64,
     values: Values,
     model: Option<M>,
-    /// Counts the models built; the present one is build `build`.
+    /// The present model's build: a number no other model built in this process has (a state
+    /// taken from one instance may be restored into another of different parameters).
     build: u64,
     /// A parameter changed since the model was built.
     model_stale: bool,
@@ -278,8 +279,9 @@ impl<M: Model> Instance<M> {
 
     /// A newly built model becomes the present one.
     fn install(&mut self, model: M) {
+        static BUILDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
         self.model = Some(model);
-        self.build += 1;
+        self.build = BUILDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     }
 
     fn refresh_outputs(&mut self) -> CallResult<()> {

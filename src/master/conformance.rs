@@ -438,6 +438,9 @@ pub fn check_state_round_trips(lib: &Library, d: &Drive, prefix: &str) {
     assert_eq!(other.deserialize(&bytes, &mut restored), OK, "{:?}", other.log());
     assert_eq!(other.set_state(restored), OK);
     assert_eq!(run(&other, d, 7, 20), first, "restored from bytes in another instance");
+    // In memory into another instance (whose model is another build).
+    assert_eq!(other.set_state(state), OK, "{:?}", other.log());
+    assert_eq!(run(&other, d, 7, 20), first, "restored in memory in another instance");
     // Into a model built since (the reset drops the one the state was taken from).
     assert_eq!(i.reset(), OK);
     assert_eq!(i.setup(), OK);
