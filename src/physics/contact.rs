@@ -117,6 +117,11 @@ fn half_order_table() -> &'static HalfOrderTable {
     })
 }
 
+/// From here on φ(λ) = e^{−λ²/2}/√(2π) is 0 in f64 (e^x underflows to 0 below x ≈ −745.13), and
+/// with it the asymptotic series: F_n(λ) = 0 exactly, without the series' power and
+/// exponential (a skirt film's nodes mostly lie here, at h/σ of 20 to 300).
+const UNDERFLOW_LAMBDA: f64 = 38.61;
+
 /// Γ(n + 1) for the half orders 1/2, 3/2, 5/2.
 fn gamma_of_order_plus_one(order: usize) -> f64 {
     let sqrt_pi = PI.sqrt();
@@ -143,6 +148,9 @@ fn half_order(order: usize, lambda: f64) -> f64 {
     let n = order as f64 + 0.5;
     if lambda.is_nan() {
         return f64::NAN;
+    }
+    if lambda >= UNDERFLOW_LAMBDA {
+        return 0.0;
     }
     if lambda >= TABLE_END {
         return asymptotic(n, gamma_of_order_plus_one(order), lambda);
@@ -421,6 +429,19 @@ mod tests {
 
     /// The acceptance: F_{5/2} and F_2 against numerical quadrature to 1e−6 relative on
     /// 0 ≤ λ ≤ 4, and F_{5/2}(1) = 0.0805623 (7 figures, the value tabulated in the literature).
+    #[test]
+    fn past_the_underflow_the_half_orders_are_the_series_zero() {
+        // The shortcut changes nothing: where it returns 0 the asymptotic series is 0 too.
+        for lambda in [UNDERFLOW_LAMBDA, 38.7, 40.0, 100.0, 1e3] {
+            for order in [1, 2] {
+                let n = order as f64 + 0.5;
+                assert_eq!(asymptotic(n, gamma_of_order_plus_one(order), lambda), 0.0, "λ {lambda}");
+                assert_eq!(half_order(order, lambda), 0.0);
+            }
+        }
+        assert!(half_order(2, 30.0) > 0.0);
+    }
+
     #[test]
     fn the_integrals_match_quadrature_on_zero_to_four() {
         for i in 0..=80 {
