@@ -80,7 +80,11 @@ fn simpson_integral(n: f64, lambda: f64, intervals: usize) -> f64 {
     let u2_max = if lambda >= 0.0 { -lambda + (lambda * lambda + 80.0).sqrt() } else { -lambda + 80f64.sqrt() };
     let u_max = u2_max.sqrt();
     let du = u_max / intervals as f64;
-    let f = |u: f64| 2.0 * u.powf(2.0 * n + 1.0) * normal_density(u * u + lambda);
+    // u^{2n+1} by multiplication where the power is whole (the half orders: 2, 4, 6), which
+    // makes the half-order table, built at a film's first use, several times cheaper.
+    let m = 2.0 * n + 1.0;
+    let power = |u: f64| if m.fract() == 0.0 && m <= 16.0 { u.powi(m as i32) } else { u.powf(m) };
+    let f = |u: f64| 2.0 * power(u) * normal_density(u * u + lambda);
     let mut sum = f(0.0) + f(u_max);
     for i in 1..intervals {
         sum += if i % 2 == 1 { 4.0 } else { 2.0 } * f(i as f64 * du);
