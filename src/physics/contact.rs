@@ -331,11 +331,13 @@ pub fn factor_table() -> &'static FactorTable {
 impl FactorTable {
     /// The two rows around H and the fraction between them; `None` past the table.
     pub fn around(&self, big_h: f64) -> Option<(&[f64; FACTOR_COLUMNS], &[f64; FACTOR_COLUMNS], f64)> {
-        let x = big_h.max(0.0) * (1.0 / FACTOR_TABLE_SPACING);
-        let k = x as usize;
-        if k + 1 >= self.rows.len() {
+        // Compared as floats first: an infinite H would cast to usize::MAX and wrap past the
+        // end, and a NaN (which max(0) would turn into 0) fails the comparison.
+        let x = if big_h < 0.0 { 0.0 } else { big_h * (1.0 / FACTOR_TABLE_SPACING) };
+        if !(x < (self.rows.len() - 1) as f64) {
             return None;
         }
+        let k = x as usize;
         Some((&self.rows[k], &self.rows[k + 1], x - k as f64))
     }
 
@@ -429,6 +431,15 @@ mod tests {
     fn assert_relative(value: f64, reference: f64, tolerance: f64, what: &str) {
         let error = ((value - reference) / reference).abs();
         assert!(error <= tolerance, "{what}: {value:e} vs {reference:e} (relative error {error:e} > {tolerance:e})");
+    }
+
+    #[test]
+    fn the_factor_table_answers_an_infinite_or_undefined_gap_without_indexing() {
+        let t = factor_table();
+        assert!(t.around(f64::INFINITY).is_none() && t.around(f64::NAN).is_none() && t.around(1e300).is_none());
+        let row = t.row(f64::INFINITY);
+        assert_eq!(row[factor::PRESSURE_FLOW], 1.0);
+        assert!(t.row(f64::NAN)[factor::MEAN_GAP].is_nan());
     }
 
     /// The acceptance: F_{5/2} and F_2 against numerical quadrature to 1e−6 relative on
