@@ -328,6 +328,16 @@ mod tests {
     }
 
     const STEP: f64 = 2e-5;
+
+    /// The piston after `steps` steps of the stroke above.
+    fn stepped(steps: usize) -> SkirtedPiston {
+        let mut s = piston();
+        for n in 0..steps {
+            let p = primary(&s, n);
+            s.advance(&p, STEP).unwrap();
+        }
+        s
+    }
     #[test]
     fn reading_the_outputs_between_steps_changes_no_step() {
         let (mut read, mut unread) = (piston(), piston());
@@ -400,11 +410,7 @@ mod tests {
         // force and moment taken to the state); at other film inputs, the film solved at the
         // state. Back at the step's inputs, and in a copy restored from the state's numbers,
         // the step's outputs again, bit for bit.
-        let mut s = piston();
-        for n in 0..12 {
-            let p = primary(&s, n);
-            s.advance(&p, STEP).unwrap();
-        }
+        let mut s = stepped(12);
         let p = primary(&s, 11);
         let first = s.outputs(&p).unwrap();
         let other = Primary { piston_velocity: p.piston_velocity + 0.5, ..p };
@@ -422,11 +428,7 @@ mod tests {
         // Started at rest with no sliding, the film has no pressure and the kept Jacobian no
         // film terms; the next steps must still resolve the stiff squeeze (a refresh at a
         // diverged Newton iterate once froze the piston at 1e-25 m under a 1 kN side force).
-        let mut s = piston();
-        for n in 0..10 {
-            let p = primary(&s, n);
-            s.advance(&p, STEP).unwrap();
-        }
+        let mut s = stepped(10);
         let p = primary(&s, 10);
         let o = s.outputs(&p).unwrap();
         assert!(o.side_force > 500.0, "side force {}", o.side_force);
@@ -436,11 +438,7 @@ mod tests {
 
     #[test]
     fn the_state_with_its_warm_start_restarts_a_run_bit_for_bit() {
-        let mut run = piston();
-        for n in 0..10 {
-            let p = primary(&run, n);
-            run.advance(&p, STEP).unwrap();
-        }
+        let mut run = stepped(10);
         let saved = run.state_values();
         assert!(saved.len() > MECHANICAL_STATE, "the film's warm start is in the state");
         let mut restarted = piston();
@@ -466,11 +464,7 @@ mod tests {
 
     #[test]
     fn a_failed_step_leaves_the_state_and_the_warm_start_as_they_were() {
-        let mut s = piston();
-        for n in 0..5 {
-            let p = primary(&s, n);
-            s.advance(&p, STEP).unwrap();
-        }
+        let mut s = stepped(5);
         let before = s.state_values();
         // A sudden 400 bar slams the skirt: the step must shrink, and may not.
         s.motion.integration.min_step = STEP;
