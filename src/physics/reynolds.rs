@@ -921,13 +921,21 @@ impl Reynolds {
     /// sensitivity) with a factor f per east x-face, given by the index of
     /// the face's west node (e.g. the Patir–Cheng φfp of the face).
     pub fn weighted_poiseuille_shear_integral(&self, q: &[f64], f: impl Fn(usize) -> f64) -> f64 {
-        let mut s = 0.0;
+        self.weighted_poiseuille_shear_integrals(q, |k| [f(k)])[0]
+    }
+
+    /// The same for N factors at once, in one pass over the faces.
+    pub fn weighted_poiseuille_shear_integrals<const N: usize>(&self, q: &[f64], f: impl Fn(usize) -> [f64; N]) -> [f64; N] {
+        let mut s = [0.0; N];
         for i in 0..self.nxn {
             for j in 0..self.nzn {
                 let k = i * self.nzn + j;
                 let e = self.nb[k][1];
                 if e != NONE {
-                    s += f(k) * 0.5 * self.hx[k] * (q[e as usize] - q[k]) * self.qz[j];
+                    let shear = 0.5 * self.hx[k] * (q[e as usize] - q[k]) * self.qz[j];
+                    for (sum, w) in s.iter_mut().zip(f(k)) {
+                        *sum += w * shear;
+                    }
                 }
             }
         }

@@ -1149,8 +1149,8 @@ impl SkirtFilm {
         }
         // Poiseuille shear −φ_fp (h/2) ∂p/∂x on the x-faces.
         let phi_fp = |q: usize| panel.shear_factors[q][2];
-        let poiseuille = -panel.k.weighted_poiseuille_shear_integral(p, phi_fp);
-        let poiseuille_moment = panel.k.weighted_poiseuille_shear_integral(p, |q| phi_fp(q) * (r * panel.side * lay.cos[q % nj] - par.pin_offset));
+        let [shear, shear_moment] = panel.k.weighted_poiseuille_shear_integrals(p, |q| [phi_fp(q), phi_fp(q) * (r * panel.side * lay.cos[q % nj] - par.pin_offset)]);
+        let (poiseuille, poiseuille_moment) = (-shear, shear_moment);
         out.friction += poiseuille;
         out.friction_moment += poiseuille_moment;
         // The solved half panel carries half of every integral.
