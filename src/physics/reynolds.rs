@@ -1343,7 +1343,6 @@ impl Reynolds {
         self.rhs.clear();
         self.rhs.extend(self.order.iter().map(|&k| self.src[k as usize]));
         if !kept {
-            self.factored = None;
             self.band.reset(m, bw);
             for r in 0..m {
                 let k = self.order[r] as usize;
