@@ -110,7 +110,7 @@ impl Model for PistonSkirt {
         // The start position must be one the film accepts (inside the clearance), checked with
         // the liner at rest: the model is also built to restore a state, whose position and
         // inputs replace the start and its inputs.
-        let p = model.piston.primary(v.real(vr::PISTON_VELOCITY), v.real(vr::PISTON_ACCELERATION), v.real(vr::CONROD_ANGLE), v.real(vr::CYLINDER_PRESSURE), [0.0, 0.0]);
+        let p = Primary { liner_displacement: 0.0, liner_velocity: 0.0, ..model.primary(v) };
         model.piston.outputs(&p).map_err(|e| format!("the initial skirt position: {e}"))?;
         Ok(model)
     }
@@ -133,8 +133,9 @@ impl Model for PistonSkirt {
 
     /// The piston and liner coordinates, their rates, the proposed next internal step, the
     /// Newton Jacobian's 18 film terms and the film forces carried to the next step (each with
-    /// a flag: none before the first step), the Newton contraction rate, then the film's warm
-    /// start (SkirtedPiston::state_values).
+    /// a flag: none before the first step), the Newton contraction rate, the film loads the
+    /// last step ended on (with a flag), then the film's warm start
+    /// (SkirtedPiston::state_values).
     fn state(&self) -> Vec<f64> {
         self.piston.state_values()
     }
