@@ -315,8 +315,8 @@ impl SkirtedPiston {
 mod tests {
     use super::*;
 
-    /// The CRF450R defaults (compressible oil, compliant skirt: the film iterates, so its warm
-    /// start matters) and a piston moving through part of a stroke.
+    /// The CRF450R defaults (a rigid skirt on compressible oil: the film iterates its density,
+    /// so its warm start matters) and a piston moving through part of a stroke.
     fn piston() -> SkirtedPiston {
         let v = Values::from_table(&PARAMETERS);
         SkirtedPiston::new(&v, &Context { resources: None }).unwrap()
@@ -338,6 +338,7 @@ mod tests {
         }
         s
     }
+
     #[test]
     fn reading_the_outputs_between_steps_changes_no_step() {
         let (mut read, mut unread) = (piston(), piston());

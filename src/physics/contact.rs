@@ -442,8 +442,6 @@ mod tests {
         assert!(t.row(f64::NAN)[factor::MEAN_GAP].is_nan());
     }
 
-    /// The acceptance: F_{5/2} and F_2 against numerical quadrature to 1e−6 relative on
-    /// 0 ≤ λ ≤ 4, and F_{5/2}(1) = 0.0805623 (7 figures, the value tabulated in the literature).
     #[test]
     fn past_the_underflow_the_half_orders_are_the_series_zero() {
         // The shortcut changes nothing: where it returns 0 the asymptotic series is 0 too.
@@ -457,6 +455,8 @@ mod tests {
         assert!(half_order(2, 30.0) > 0.0);
     }
 
+    /// The acceptance: F_{5/2} and F_2 against numerical quadrature to 1e−6 relative on
+    /// 0 ≤ λ ≤ 4, and F_{5/2}(1) = 0.0805623 (7 figures, the value tabulated in the literature).
     #[test]
     fn the_integrals_match_quadrature_on_zero_to_four() {
         for i in 0..=80 {

@@ -963,6 +963,16 @@ pub(crate) mod tests {
         assert!((5.0..20.0).contains(&ratio), "{errs:?}");
     }
 
+    /// The piston sliding at 5 m/s on the linear pads (tolerance 1e-8 m, steps up to 20 µs)
+    /// under a con-rod swinging slowly with the step number.
+    fn swinging_pads() -> (SecondaryMotion, SpringPads, impl Fn(usize) -> Primary) {
+        let pis = piston();
+        let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1e-8, max_step: 2e-5, min_step: 1e-10, fixed: false } };
+        let film = SpringPads { stiffness: 1e7, damping: 1e3, above: pis.pin_to_skirt_top, below: pis.skirt_length - pis.pin_to_skirt_top };
+        let at = |n: usize| Primary { piston_velocity: 5.0, conrod_angle: 0.05 + 0.03 * (n as f64 * 2e-3).sin(), cylinder_pressure: 6e5, ..primary(6e5, 0.05, 0.0) };
+        (m, film, at)
+    }
+
     #[test]
     fn a_kept_jacobian_from_another_film_does_not_end_a_step_on_a_shrunken_correction() {
         // The state carries the Newton Jacobian's film terms from step to step. Kept from a film
@@ -972,11 +982,8 @@ pub(crate) mod tests {
         // fresh Jacobian by micrometres. Now the damping is taken at each iterate and a kept
         // stiffness whose damping has moved is taken afresh: the two runs agree to the Newton
         // stop (0.1 × tolerance per step).
-        let pis = piston();
-        let tol = 1e-8;
-        let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: tol, max_step: 2e-5, min_step: 1e-10, fixed: false } };
-        let mut film = SpringPads { stiffness: 1e7, damping: 1e3, above: pis.pin_to_skirt_top, below: pis.skirt_length - pis.pin_to_skirt_top };
-        let at = |n: usize| Primary { piston_velocity: 5.0, conrod_angle: 0.05 + 0.03 * (n as f64 * 2e-3).sin(), cylinder_pressure: 6e5, ..primary(6e5, 0.05, 0.0) };
+        let (m, mut film, at) = swinging_pads();
+        let tol = m.integration.tolerance;
         let mut s = m.state_at(0.0, 0.0);
         for _ in 0..2000 {
             m.advance(&mut film, &mut s, &at(0), 2e-5).unwrap();
@@ -1005,10 +1012,7 @@ pub(crate) mod tests {
         // predictor, the corrected iterate not evaluated again. So each communication step of
         // one internal step costs exactly one film evaluation, where it cost two (start and
         // predictor) or three (a second iteration).
-        let pis = piston();
-        let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1e-8, max_step: 2e-5, min_step: 1e-10, fixed: false } };
-        let mut film = SpringPads { stiffness: 1e7, damping: 1e3, above: pis.pin_to_skirt_top, below: pis.skirt_length - pis.pin_to_skirt_top };
-        let at = |n: usize| Primary { piston_velocity: 5.0, conrod_angle: 0.05 + 0.03 * (n as f64 * 2e-3).sin(), cylinder_pressure: 6e5, ..primary(6e5, 0.05, 0.0) };
+        let (m, mut film, at) = swinging_pads();
         let mut s = m.state_at(0.0, 0.0);
         for n in 0..200 {
             let (_, report) = m.advance(&mut film, &mut s, &at(n), 2e-5).unwrap();

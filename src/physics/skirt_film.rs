@@ -894,7 +894,6 @@ fn check_finite(name: &str, v: f64) -> Result<(), String> {
     }
 }
 
-
 impl SkirtFilm {
     /// Solves one panel for the position; fills the panel's fields. Returns the iterations.
     fn solve_panel(&mut self, which: usize, pos: &SkirtPosition, op: &SkirtOperating) -> Result<usize, String> {
