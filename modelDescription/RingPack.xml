@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RingPack" guid="{d334dec2-c36d-bd09-47af-360e23f824cc}" description="Compression and oil-control rings against the liner in mixed lubrication, with inter-ring gas pressures" version="0.1.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RingPack" guid="{69fdd430-4ee9-8e1a-2801-df7c3f842c77}" description="Compression and oil-control rings against the liner in mixed lubrication, with inter-ring gas pressures" version="0.2.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RingPack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -160,8 +160,8 @@
       <Real unit="K" displayUnit="degC" min="0.0" start="400.0"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="max_step" valueReference="22" description="Largest internal implicit Euler step of the ring films" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="0.0" start="5e-6"/>
+    <ScalarVariable name="max_step" valueReference="22" description="Largest internal BDF2 step of the ring films" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 24 -->
     <ScalarVariable name="initial_film" valueReference="23" description="Minimum film of every ring at the start" causality="parameter" variability="fixed" initial="exact">

@@ -87,7 +87,8 @@ pub struct FilmConditions {
 pub enum Mode {
     /// At the given h_min, solve for ḣ_min.
     Rate,
-    /// One implicit Euler step of from h_prev over dt, solved for h_min.
+    /// An implicit step of, h_min − h_prev = dt · ḣ_min, solved for h_min: implicit Euler
+    /// from h_prev over dt, or BDF2 with h_prev and dt its base and span (`RingPack::step`).
     Step { h_prev: f64, dt: f64 },
     /// Both h_min and ḣ_min given (the load is then an output; for tests and inspection).
     Given { h_dot: f64 },

@@ -104,7 +104,33 @@ pub struct RingPack {
     pub h: Vec<f64>,
     /// Its rate at the end of the last step, m/s.
     pub h_dot: Vec<f64>,
+    /// The minimum film one internal step earlier, m (BDF2's second starting value).
+    pub h_before: Vec<f64>,
+    /// The last internal step, s; 0 when there is none to go back to (the first step is then
+    /// implicit Euler).
+    pub last_step: f64,
     pub gas_state: GasState,
+}
+
+/// Largest ratio of an internal step to the one before it that still takes BDF2: the
+/// variable-step formula is zero-stable below 1 + √2; a larger jump restarts with implicit Euler.
+const BDF2_MAX_STEP_RATIO: f64 = 2.0;
+
+/// The implicit step from the films `h` (now) and `before` (one step `last` earlier) over `dt`
+/// as (base, span): the new film solves h′ − base = span · ḣ′. Variable-step BDF2 (Hairer,
+/// Nørsett & Wanner, Solving ODEs I, III.5), with ω = dt/last:
+///   h′ − ((1+ω)² h − ω² h_before)/(1+2ω) = (1+ω)/(1+2ω) · dt · ḣ′,
+/// and implicit Euler (base h, span dt) without a step to go back to, past the ratio limit or
+/// where the extrapolated base would not be a film (> 0).
+fn implicit_step(h: f64, before: f64, last: f64, dt: f64) -> (f64, f64) {
+    let omega = dt / last;
+    if last > 0.0 && omega <= BDF2_MAX_STEP_RATIO {
+        let base = ((1.0 + omega).powi(2) * h - omega * omega * before) / (1.0 + 2.0 * omega);
+        if base > 0.0 {
+            return (base, (1.0 + omega) / (1.0 + 2.0 * omega) * dt);
+        }
+    }
+    (h, dt)
 }
 
 impl RingPack {
@@ -143,7 +169,7 @@ impl RingPack {
         gas.validate(rings.len())?;
         let n = rings.len();
         let gas_state = gas.initial_state(crankcase_pressure);
-        Ok(RingPack { rings, bore, crankcase_pressure, gas, viscosity, liner_temperature, oil_supply, max_step, h: vec![initial_film; n], h_dot: vec![0.0; n], gas_state })
+        Ok(RingPack { rings, bore, crankcase_pressure, gas, viscosity, liner_temperature, oil_supply, max_step, h: vec![initial_film; n], h_dot: vec![0.0; n], h_before: vec![initial_film; n], last_step: 0.0, gas_state })
     }
 
     fn check(inputs: &PackInputs) -> Result<(), String> {
@@ -223,8 +249,9 @@ impl RingPack {
         Ok(self.collect(out, interring))
     }
 
-    /// Advances the gas and every ring over dt with the inputs held, in implicit Euler steps of
-    /// at most `max_step`; the outputs at the end.
+    /// Advances the gas and every ring over dt with the inputs held, in BDF2 steps of at most
+    /// `max_step` (second order and L-stable: the squeeze film is stiff; see `implicit_step`);
+    /// the outputs at the end.
     pub fn step(&mut self, inputs: &PackInputs, dt: f64) -> Result<PackOutputs, String> {
         Self::check(inputs)?;
         if !(dt.is_finite() && dt > 0.0) {
@@ -240,34 +267,40 @@ impl RingPack {
             for (k, result) in last.iter_mut().enumerate() {
                 let (cond, load) = self.conditions(k, inputs, &interring);
                 let guess = (self.h[k] + h * self.h_dot[k]).max(0.5 * self.h[k]);
-                let s = self.rings[k].film.solve(guess, &cond, load, Mode::Step { h_prev: self.h[k], dt: h })?;
+                let (base, span) = implicit_step(self.h[k], self.h_before[k], self.last_step, h);
+                let s = self.rings[k].film.solve(guess, &cond, load, Mode::Step { h_prev: base, dt: span })?;
+                self.h_before[k] = self.h[k];
                 self.h[k] = s.h_min;
                 self.h_dot[k] = s.h_dot;
                 *result = s;
             }
+            self.last_step = h;
         }
         let out = last.iter().map(|s| self.ring_outputs(s, inputs)).collect();
         Ok(self.collect(out, interring))
     }
 
-    /// The state as numbers: h, ḣ and the cavitation flags of every ring, then the gas.
+    /// The state as numbers: h, ḣ, the film a step before and the cavitation flags of every
+    /// ring, then the gas, then the last internal step.
     pub fn state(&self) -> Vec<f64> {
         let mut out = Vec::new();
         for k in 0..self.rings.len() {
             out.push(self.h[k]);
             out.push(self.h_dot[k]);
+            out.push(self.h_before[k]);
             out.extend(self.rings[k].film.cavitation_state());
         }
         out.extend(&self.gas_state.masses);
         out.push(self.gas_state.mass_in);
         out.push(self.gas_state.mass_out);
         out.push(self.gas_state.flow_out);
+        out.push(self.last_step);
         out
     }
 
     pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let rings: usize = self.rings.iter().map(|r| 2 + r.film.nodes()).sum();
-        let want = rings + self.gas_state.masses.len() + 3;
+        let rings: usize = self.rings.iter().map(|r| 3 + r.film.nodes()).sum();
+        let want = rings + self.gas_state.masses.len() + 4;
         if x.len() != want {
             return Err(format!("a ring pack state of this configuration has {want} values, got {}", x.len()));
         }
@@ -275,15 +308,87 @@ impl RingPack {
         for k in 0..self.rings.len() {
             self.h[k] = x[at];
             self.h_dot[k] = x[at + 1];
+            self.h_before[k] = x[at + 2];
             let n = self.rings[k].film.nodes();
-            self.rings[k].film.set_cavitation_state(&x[at + 2..at + 2 + n])?;
-            at += 2 + n;
+            self.rings[k].film.set_cavitation_state(&x[at + 3..at + 3 + n])?;
+            at += 3 + n;
         }
         let m = self.gas_state.masses.len();
         self.gas_state.masses.copy_from_slice(&x[at..at + m]);
         self.gas_state.mass_in = x[at + m];
         self.gas_state.mass_out = x[at + m + 1];
         self.gas_state.flow_out = x[at + m + 2];
+        self.last_step = x[at + m + 3];
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::Values;
+    use crate::fmus::ring_pack::{ring_pack, PARAMETERS};
+
+    /// The FMU's default pack (the research Diesel rings).
+    fn pack() -> RingPack {
+        ring_pack(&Values::from_table(&PARAMETERS)).unwrap()
+    }
+
+    fn inputs(piston_velocity: f64, cylinder_pressure: f64) -> PackInputs {
+        PackInputs { piston_position: 0.2, piston_velocity, cylinder_pressure }
+    }
+
+    /// From the pack's initial films, one step of `span` under `drive` in `n` internal steps:
+    /// every ring's film at the end.
+    fn films_after(drive: &PackInputs, span: f64, n: usize) -> Vec<f64> {
+        let mut p = pack();
+        p.max_step = span / n as f64;
+        p.step(drive, span).unwrap();
+        p.h.clone()
+    }
+
+    /// The internal steps converge at second order: from the initial films (the first step
+    /// implicit Euler, then BDF2), each film moving to its balance over the step, the end films'
+    /// error against 2048 steps falls by about 4 per halving (measured 3.3–4.4 from 8 to 32
+    /// steps; below about 1e−5 the discrete cavitation set puts a floor under it). Two operating
+    /// points: a fast hydrodynamic stroke under firing pressure, and a slow one near a reversal
+    /// where squeeze carries the load. Implicit Euler, the scheme before BDF2, gives about 2.
+    #[test]
+    fn the_ring_films_converge_at_second_order_in_the_internal_step() {
+        for (drive, span) in [(inputs(12.0, 40e5), 2e-4), (inputs(-0.3, 20e5), 1e-3)] {
+            let exact = films_after(&drive, span, 2048);
+            let start = pack().h;
+            let moved = start.iter().zip(&exact).map(|(a, b)| ((a - b) / b).abs()).fold(0.0, f64::max);
+            assert!(moved > 0.05, "the films must move over the step: {moved}");
+            let error = |n: usize| {
+                let h = films_after(&drive, span, n);
+                h.iter().zip(&exact).map(|(a, b)| ((a - b) / b).abs()).fold(0.0, f64::max)
+            };
+            let errors: Vec<f64> = [8, 16, 32].into_iter().map(error).collect();
+            let text: Vec<String> = errors.iter().map(|e| format!("{e:.3e}")).collect();
+            println!("{drive:?}: films moved by {moved:.3e}, errors {text:?}");
+            for w in errors.windows(2) {
+                let ratio = w[0] / w[1];
+                assert!(ratio > 3.0 && ratio < 5.0, "error ratio per halving {ratio:.2} (errors {text:?})");
+            }
+        }
+    }
+
+    /// A step taken from a stored state goes on exactly as the uninterrupted pack: the film a
+    /// step before and the last step are part of the state.
+    #[test]
+    fn a_restored_state_continues_bit_for_bit() {
+        let mut p = pack();
+        let drive = inputs(8.0, 30e5);
+        for _ in 0..5 {
+            p.step(&drive, 1e-5).unwrap();
+        }
+        let saved = p.state();
+        let a = p.step(&drive, 1e-5).unwrap();
+        let mut q = pack();
+        q.set_state(&saved).unwrap();
+        let b = q.step(&drive, 1e-5).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(p.state(), q.state());
     }
 }
