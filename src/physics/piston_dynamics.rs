@@ -29,16 +29,20 @@
 //! reaction (the liner-vibration paper): m_l ẍ_l + c_l ẋ_l + k_l x_l = −F_s.
 //!
 //! Integration: the film's damping grows as h⁻³ as the film thins (slap), so the system is stiff.
-//! Each internal step is backward Euler (L-stable: no ringing of the stiff film modes), solved
-//! by Newton for the new velocities with the film's damping taken at each iterate and a
-//! finite-difference stiffness (x' = x + h v', Jacobian M − h C − h² K; K kept from step to step
-//! and taken afresh at the step's start when Newton slows down or the damping has moved by half
-//! since), started from the linearly implicit Euler step. The local error is ½h² ẍ ≈ ½h (v' − v)
-//! in position and, in velocity, the difference to the explicit step filtered through the
-//! Newton matrix (see `euler`). A step is accepted when the estimate is within `tolerance` in
-//! position (m, at the skirt edges) and `tolerance / max_step` in velocity, and the next step is
-//! h·min(2, 0.9/√err) — so the steps shrink where the film squeezes fast (slap) and grow to
-//! `max_step` where the motion is quasi-static. A step costs typically one film evaluation,
+//! Each internal step takes the velocities by backward Euler (L-stable: no ringing of the stiff
+//! film modes, whose rate is the damping over the mass) and the positions by the trapezoidal
+//! rule, x' = x + ½h (v + v'): where the film's damping slaves the velocity to the position
+//! (the quasi-static motion) that is the trapezoidal rule on C ẋ = F(x, t), second order, and
+//! the film's own relaxation (stiffness over damping) is slow beside any step taken. It is
+//! solved by Newton for the new velocities with the film's damping taken at each iterate and a
+//! finite-difference stiffness (Jacobian M − h C − ½h² K; K kept from step to step and taken
+//! afresh at the step's start when Newton slows down or the damping has moved by half since),
+//! started from the linearly implicit step. The local error is estimated in velocity as the
+//! difference to the explicit step filtered through the Newton matrix, e_v ≈ ½h² v̈, and in
+//! position as (h/3) e_v (see `euler`). A step is accepted when the estimate is within
+//! `tolerance` in position (m, at the skirt edges) and `tolerance / max_step` in velocity, and
+//! the next step is h·min(2, 0.9/√err) — so the steps shrink where the film squeezes fast (slap)
+//! and grow to `max_step` where the motion is quasi-static. A step costs typically one film evaluation,
 //! which is what the method is chosen for, the film dominating: it starts from the film forces
 //! the last step ended on, and Newton usually stops after one correction, at an iterate it
 //! does not evaluate again (its force and moment taken to it by the Newton linearisation).
@@ -464,9 +468,9 @@ impl SecondaryMotion {
         Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, loads, count)? })
     }
 
-    /// One backward-Euler step of h from (x, v): x' = x + h v', M (v' − v) = h G(x', v'),
-    /// solved for v' by simplified Newton with the Jacobian J = M − h ∂G/∂v − h² ∂G/∂x taken
-    /// from `lin` (kept from step to step), started from the linearly implicit Euler step
+    /// One implicit step of h from (x, v): x' = x + ½h (v + v'), M (v' − v) = h G(x', v'),
+    /// solved for v' by simplified Newton with the Jacobian J = M − h ∂G/∂v − ½h² ∂G/∂x taken
+    /// from `lin` (kept from step to step), started from the linearly implicit step
     /// v + J⁻¹ h (G + h K v). When the iteration contracts slowly, `lin` is refreshed once at
     /// the step's start (x, v) — a state the film accepted, never an iterate, which may lie far
     /// outside the clearance when a stale J lets the iteration diverge — and the iteration
@@ -480,12 +484,13 @@ impl SecondaryMotion {
     /// be carried over from the last step's inputs (`advance`); the refresh evaluates them
     /// afresh, as its differences need.
     ///
-    /// Local error: backward Euler's is ½h² ẍ in position, estimated as e_x = ½h (v' − v), and
-    /// ½h² v⃛ in velocity, estimated against the explicit predictor as ½(v' − v − h a),
-    /// a = M⁻¹G. For the stiff film modes the explicit acceleration is meaningless (it jumps
-    /// with any change of v), so the velocity estimate is filtered through J⁻¹M, as Hairer &
-    /// Wanner do for stiff problems (Solving ODEs II, §IV.8): e_v = ½ J⁻¹[M(v' − v) − h G],
-    /// the unfiltered estimate where the motion is not stiff.
+    /// Local error: backward Euler's in velocity is ½h² v̈, estimated against the explicit
+    /// predictor as ½(v' − v − h a), a = M⁻¹G. For the stiff film modes the explicit
+    /// acceleration is meaningless (it jumps with any change of v), so the estimate is filtered
+    /// through J⁻¹M, as Hairer & Wanner do for stiff problems (Solving ODEs II, §IV.8):
+    /// e_v = ½ J⁻¹[M(v' − v) − h G], the unfiltered estimate where the motion is not stiff. In
+    /// position the trapezoidal rule's own error, −h³ v̈/12, and the half step times the
+    /// velocity's, ¼h³ v̈, make (h/3) e_v.
     #[allow(clippy::too_many_arguments)]
     fn euler(
         &self,
@@ -513,7 +518,7 @@ impl SecondaryMotion {
         let tol = cfg.tolerance * 1e-1 * (h / cfg.max_step).min(1.0);
         let scale = Vector3::new(1.0, self.piston.skirt_length, 1.0);
         let jacobian = |damping: &Matrix3<f64>, stiffness: &Matrix3<f64>| {
-            let mut jac = m - damping * h - stiffness * (h * h);
+            let mut jac = m - damping * h - stiffness * (0.5 * h * h);
             if self.liner.mass == 0.0 {
                 jac.set_row(2, &nalgebra::RowVector3::new(0.0, 0.0, 1.0));
             }
@@ -539,7 +544,7 @@ impl SecondaryMotion {
         // step so that an iteration that always stops at once is measured again now and then.
         let mut eta = rate.max(1e-3).powf(0.8);
         for _ in 0..40 {
-            let x = x0 + v * h;
+            let x = x0 + (v0 + v) * (0.5 * h);
             let loads = self.loads(film, &x, &v, p, count)?;
             let g = self.forces(&x, &v, p, &(&loads).into());
             // The film's damping comes with every evaluation: the Jacobian takes it at the
@@ -554,7 +559,7 @@ impl SecondaryMotion {
             if refreshed || !moved {
                 lu = jacobian(&damping, &lin.stiffness);
                 let dv = solve(&lu, m * (v - v0) - g * h)?;
-                let size = (0..3).map(|i| (dv[i] * h * scale[i]).abs()).fold(0.0, f64::max);
+                let size = (0..3).map(|i| (dv[i] * 0.5 * h * scale[i]).abs()).fold(0.0, f64::max);
                 if last_size.is_finite() {
                     // A correction that does not contract ends no iteration (Hairer & Wanner's
                     // θ ≥ 1 test); it refreshes the linearisation below or fails the step.
@@ -568,8 +573,8 @@ impl SecondaryMotion {
                 // short of the state, then describes the state to within that tolerance.
                 if eta * size <= tol && size <= 10.0 * tol {
                     *rate = eta;
-                    let e_x = (v - v0) * (0.5 * h);
                     let e_v = solve(&lu, m * (v - v0) - g0 * h)? * 0.5;
+                    let e_x = e_v * (h / 3.0);
                     let vel_tol = cfg.tolerance / cfg.max_step;
                     let mut err: f64 = 0.0;
                     for i in 0..3 {
@@ -579,13 +584,13 @@ impl SecondaryMotion {
                     // The lateral force and moment at the new state to first order, by the Newton
                     // matrix's own linearisation: ΔG = −(∂G/∂v + h ∂G/∂x) dv (the stiff film's
                     // force moves by far more over the correction than its other loads).
-                    let dg = -(damping + lin.stiffness * h) * dv;
+                    let dg = -(damping + lin.stiffness * (0.5 * h)) * dv;
                     let mut loads = loads;
                     loads.force += dg[0];
                     loads.hydrodynamic_force += dg[0];
                     loads.moment += dg[1];
                     loads.hydrodynamic_moment += dg[1];
-                    return Ok(Step { position: x0 + v * h, velocity: v, loads, error: err });
+                    return Ok(Step { position: x0 + (v0 + v) * (0.5 * h), velocity: v, loads, error: err });
                 }
                 if refreshed && size >= last_size {
                     return Err(format!("the implicit step of the secondary motion does not contract (correction {size:.2e} m after {last_size:.2e} m, with the Jacobian of the step's start)"));
@@ -908,8 +913,9 @@ pub(crate) mod tests {
     fn fixed_steps_converge_at_first_order_to_the_damped_oscillator() {
         // k = 1e6 N/m per pad, c = 20 N·s/m: ω_n = 2.7e3 rad/s, ζ = 0.02 (lightly damped, so
         // phase and amplitude errors show). Errors at t = 5 ms with h = 10, 5, 2.5 µs halve per
-        // halving of h (ratio between 1.8 and 2.2, the asymptotic range of backward Euler;
-        // measured 1.88, 1.94 in position and 1.91, 1.96 in velocity).
+        // halving of h (ratio between 1.8 and 2.2: the velocity's backward Euler sets the order
+        // where inertia, not the film, moves the piston; measured 1.94, 1.97 in position and
+        // 1.96, 1.98 in velocity).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -935,12 +941,52 @@ pub(crate) mod tests {
         }
     }
 
+    /// In the film-damped (quasi-static) regime the positions converge at second order: the
+    /// symmetric piston on pads with k = 1e6 N/m and c = 1e5 N·s/m per pad (a slow mode of
+    /// 100 ms, a fast one of 1.3 µs, stiff at every step taken), started on the slow mode
+    /// (y = 0, ẏ = −r₁ y∞, so the exact motion is y∞(1 − e^{r₁t})), fixed steps of 400, 200 and
+    /// 100 µs over 20 ms: the error falls by about 4 per halving (measured 3.9; backward
+    /// Euler's x' = x + h v' gives 2.0 and a 1500 times larger error). A second point at
+    /// k = 8e6, c = 2e5. (As the steps come down towards the fast mode's m/2c the velocity's
+    /// lag behind the film adds a first-order term: at c = 2e4 the ratio is 3.4 to 3.1.)
+    #[test]
+    fn fixed_steps_converge_at_second_order_on_a_film_damped_slow_motion() {
+        let pis = symmetric();
+        let p = primary(20e5, 0.12, 0.0);
+        let m_total = pis.piston_mass + pis.pin_mass;
+        for (k, c) in [(1e6, 1e5), (8e6, 2e5)] {
+            let side = -SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: 1.0, min_step: 1e-12, fixed: true } }.static_load(&p).0;
+            // m ÿ + 2c ẏ + 2k y = S: r = (−2c ± √(4c² − 8km))/(2m), r₁ the slow root.
+            let (cc, kk) = (2.0 * c, 2.0 * k);
+            let r1 = (-cc + (cc * cc - 4.0 * kk * m_total).sqrt()) / (2.0 * m_total);
+            let y_inf = side / kk;
+            let t_end = 2e-2;
+            let exact = y_inf * (1.0 - (r1 * t_end).exp());
+            let mut errors = Vec::new();
+            for h in [4e-4, 2e-4, 1e-4] {
+                let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } };
+                let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
+                let mut s = m.state_at(0.0, 0.0);
+                s.velocity[0] = -r1 * y_inf;
+                for _ in 0..25 {
+                    m.advance(&mut film, &mut s, &p, 8e-4).unwrap();
+                }
+                errors.push((s.position[0] - exact).abs() / exact.abs());
+            }
+            println!("k {k}, c {c}: relative position errors {errors:?}");
+            for w in errors.windows(2) {
+                let ratio = w[0] / w[1];
+                assert!((3.6..4.4).contains(&ratio), "position error ratio {ratio}: {errors:?}");
+            }
+        }
+    }
+
     #[test]
     fn the_error_control_bounds_the_oscillator_error_by_its_local_tolerances() {
-        // Adaptive: backward Euler on a contractive (damped) problem keeps the global error
-        // below the sum of its local errors, so after 5 ms the error is below (accepted steps)
-        // × tolerance. With the step from the local error, h ∝ √tol, so the global error goes
-        // as √tol: 100× tighter cuts it ≈ 10× (accepted between 5× and 20×; measured 9.9×).
+        // Adaptive: on a contractive (damped) problem the global error stays below the sum of
+        // the local errors, so after 5 ms the error is below (accepted steps) × tolerance. With
+        // the step from the velocity's local error, h ∝ √tol, so the global error goes as √tol:
+        // 100× tighter cuts it ≈ 10× (accepted between 5× and 20×; measured 9.7×).
         let pis = symmetric();
         let (k, c) = (1e6, 20.0);
         let p = primary(20e5, 0.12, 0.0);
@@ -960,6 +1006,7 @@ pub(crate) mod tests {
             errs.push(e);
         }
         let ratio = errs[0] / errs[1];
+        println!("error-control errors {errs:?}, ratio {ratio}");
         assert!((5.0..20.0).contains(&ratio), "{errs:?}");
     }
 
