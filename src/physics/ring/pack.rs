@@ -116,6 +116,13 @@ pub struct RingPack {
 /// variable-step formula is zero-stable below 1 + √2; a larger jump restarts with implicit Euler.
 const BDF2_MAX_STEP_RATIO: f64 = 2.0;
 
+/// Newton's start for the film a step `dt` ahead: the quadratic through the film a step `last`
+/// before, the film now and its rate now (the line of the rate without a step to go back to).
+fn predicted_film(h: f64, h_dot: f64, before: f64, last: f64, dt: f64) -> f64 {
+    let curvature = if last > 0.0 { (before - h + h_dot * last) / (last * last) } else { 0.0 };
+    h + h_dot * dt + curvature * dt * dt
+}
+
 /// The implicit step from the films `h` (now) and `before` (one step `last` earlier) over `dt`
 /// as (base, span): the new film solves h′ − base = span · ḣ′. Variable-step BDF2 (Hairer,
 /// Nørsett & Wanner, Solving ODEs I, III.5), with ω = dt/last:
@@ -266,7 +273,7 @@ impl RingPack {
             interring = self.gas.pressures(&self.gas_state, inputs.cylinder_pressure, self.crankcase_pressure);
             for (k, result) in last.iter_mut().enumerate() {
                 let (cond, load) = self.conditions(k, inputs, &interring);
-                let guess = (self.h[k] + h * self.h_dot[k]).max(0.5 * self.h[k]);
+                let guess = predicted_film(self.h[k], self.h_dot[k], self.h_before[k], self.last_step, h).max(0.5 * self.h[k]);
                 let (base, span) = implicit_step(self.h[k], self.h_before[k], self.last_step, h);
                 let s = self.rings[k].film.solve(guess, &cond, load, Mode::Step { h_prev: base, dt: span })?;
                 self.h_before[k] = self.h[k];
