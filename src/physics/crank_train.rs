@@ -87,6 +87,41 @@ pub const MAX_FILM_STEPS: usize = 10_000;
 /// A main journal's position and velocity (main-bearing frame).
 type JournalMotion = ([f64; 2], [f64; 2]);
 
+/// What the floating rotor sees of the crank's rotation at an instant: the applied force (rod
+/// force on the pin plus the weight) and its moments about the centre of mass, and the crank's
+/// speed and acceleration for the gyroscopic moments.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct RotorDrive {
+    applied: [f64; 2],
+    moment: [f64; 2],
+    speed: f64,
+    acceleration: f64,
+}
+
+impl RotorDrive {
+    fn combine(parts: &[(&RotorDrive, f64)]) -> RotorDrive {
+        let mut out = RotorDrive::default();
+        for (d, w) in parts {
+            for i in 0..2 {
+                out.applied[i] += w * d.applied[i];
+                out.moment[i] += w * d.moment[i];
+            }
+            out.speed += w * d.speed;
+            out.acceleration += w * d.acceleration;
+        }
+        out
+    }
+
+    fn mean(&self, other: &RotorDrive) -> RotorDrive {
+        RotorDrive::combine(&[(self, 0.5), (other, 0.5)])
+    }
+
+    /// The quadratic through `at` = (start, middle, end) at the fraction s of the step (Lagrange).
+    fn quadratic(at: [&RotorDrive; 3], s: f64) -> RotorDrive {
+        RotorDrive::combine(&[(at[0], 2.0 * (s - 0.5) * (s - 1.0)), (at[1], -4.0 * s * (s - 1.0)), (at[2], 2.0 * s * (s - 0.5))])
+    }
+}
+
 /// State: crank angle (unwrapped) and speed, the rotor's centre of mass and tilts with their
 /// rates, and the work done on the system by everything but inertia (for energy balances).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -207,14 +242,15 @@ impl CrankTrain {
         [(rod, c.crankpin_position), (weight, c.cg_position)]
     }
 
-    /// The film forces on the main journals at state `s`: the fed-back forces, continued from
-    /// the journal motion `reference` at which the films gave them by their linearisation,
-    /// F = F₀ − K (r − r₀) − C (v − v₀). Over a communication step this keeps the stiff
-    /// journal–film loop implicit inside the crank train's integrator (the films' K and C are
-    /// what an interface-Jacobian coupling would use), where a held force is explicit.
-    fn bearing_forces(&self, s: &CrankState, f: &Feedback, reference: &[JournalMotion; 2]) -> [[f64; 2]; 2] {
-        let r = self.journal_positions(s);
-        let v = self.journal_velocities(s);
+    /// The film forces on the main journals at rotor position `rotor` and rate `rate`: the
+    /// fed-back forces, continued from the journal motion `reference` at which the films gave
+    /// them by their linearisation, F = F₀ − K (r − r₀) − C (v − v₀). Over a communication step
+    /// this keeps the stiff journal–film loop implicit inside the crank train's integrator (the
+    /// films' K and C are what an interface-Jacobian coupling would use), where a held force is
+    /// explicit.
+    fn bearing_forces(&self, rotor: &[f64; 4], rate: &[f64; 4], f: &Feedback, reference: &[JournalMotion; 2]) -> [[f64; 2]; 2] {
+        let r = self.journal_points(rotor);
+        let v = self.journal_points(rate);
         std::array::from_fn(|i| {
             let (r0, v0) = reference[i];
             let (k, c) = (f.bearing_stiffness[i], f.bearing_damping[i]);
@@ -228,76 +264,75 @@ impl CrankTrain {
     }
 
     fn journal_motion(&self, s: &CrankState) -> [JournalMotion; 2] {
-        let (r, v) = (self.journal_positions(s), self.journal_velocities(s));
+        let (r, v) = (self.journal_points(&s.rotor), self.journal_points(&s.rotor_rate));
         [(r[0], v[0]), (r[1], v[1])]
     }
 
-    /// Time derivative of the state, the films linearised about `reference`.
-    fn rate(&self, s: &CrankState, f: &Feedback, reference: &[JournalMotion; 2]) -> CrankState {
+    /// The rate of the crank's rotation and of the work of gas, piston friction and torques, and
+    /// what the rotor sees of them (`RotorDrive`); the rotor is not needed for either.
+    fn rotation_rate(&self, s: &CrankState, f: &Feedback) -> (CrankState, RotorDrive) {
         let (k, _, gas, accel, loads) = self.instant(s, f);
-        let c = &self.crankshaft;
-        let mut rotor_accel = [0.0; 4];
-        let bearing_force = if c.floating { self.bearing_forces(s, f, reference) } else { [[0.0; 2]; 2] };
-        if c.floating {
-            let mut forces: Vec<([f64; 2], f64)> = self.applied_forces(&loads).to_vec();
-            forces.push((bearing_force[0], c.bearing1_position));
-            forces.push((bearing_force[1], c.bearing2_position));
-            let [_, _, tx, ty] = s.rotor;
-            let [_, _, txd, tyd] = s.rotor_rate;
-            let ip = self.geometry.crank_inertia;
-            let (mut fx, mut fy, mut mx, mut my) = (0.0, 0.0, 0.0, 0.0);
-            for ([x, y], a) in forces {
-                fx += x;
-                fy += y;
-                mx += (a - c.cg_position) * x;
-                my += (a - c.cg_position) * y;
-            }
-            rotor_accel = [
-                fx / c.mass,
-                fy / c.mass,
-                (mx - ip * (accel * ty + s.speed * tyd)) / c.transverse_inertia,
-                (my + ip * (accel * tx + s.speed * txd)) / c.transverse_inertia,
-            ];
-        }
-        // Power of everything but inertia: gas, piston friction, torques, gravity is potential.
         let torque = match self.speed_mode {
             SpeedMode::Prescribed => 0.0,
             SpeedMode::Dynamic => f.bearing_friction_torque - self.load(s.speed),
         };
         let piston_power = (gas + f.piston_friction_force) * k.z[1] * s.speed;
-        let bearing_power = if c.floating {
-            let v = self.journal_velocities(s);
-            (0..2).map(|i| bearing_force[i][0] * v[i][0] + bearing_force[i][1] * v[i][1]).sum()
-        } else {
-            0.0
-        };
-        CrankState {
-            angle: s.speed,
-            speed: accel,
-            rotor: s.rotor_rate,
-            rotor_rate: rotor_accel,
-            work: piston_power + torque * s.speed + bearing_power,
+        let [(rod, _), (weight, _)] = self.applied_forces(&loads);
+        let rate = CrankState { angle: s.speed, speed: accel, work: piston_power + torque * s.speed, ..CrankState::default() };
+        (rate, RotorDrive { applied: [rod[0] + weight[0], rod[1] + weight[1]], moment: self.applied_moment(&loads), speed: s.speed, acceleration: accel })
+    }
+
+    /// The moments about the centre of mass of the applied forces (rod force, weight), about x
+    /// and y as in the module's rotor equations.
+    fn applied_moment(&self, loads: &Loads) -> [f64; 2] {
+        let c = &self.crankshaft;
+        let mut m = [0.0; 2];
+        for ([x, y], a) in self.applied_forces(loads) {
+            m[0] += (a - c.cg_position) * x;
+            m[1] += (a - c.cg_position) * y;
         }
+        m
     }
 
-    fn journal_positions(&self, s: &CrankState) -> [[f64; 2]; 2] {
+    /// The floating rotor's accelerations (ẍ_G, ÿ_G, θ̈_x, θ̈_y) under the drive and the
+    /// linearised films, and the power of the film forces on the journals.
+    fn rotor_rate(&self, rotor: &[f64; 4], rate: &[f64; 4], d: &RotorDrive, f: &Feedback, reference: &[JournalMotion; 2]) -> ([f64; 4], f64) {
         let c = &self.crankshaft;
-        let [x, y, tx, ty] = s.rotor;
+        let film = self.bearing_forces(rotor, rate, f, reference);
+        let (mut fx, mut fy) = (d.applied[0], d.applied[1]);
+        let (mut mx, mut my) = (d.moment[0], d.moment[1]);
+        for (force, a) in [(film[0], c.bearing1_position), (film[1], c.bearing2_position)] {
+            fx += force[0];
+            fy += force[1];
+            mx += (a - c.cg_position) * force[0];
+            my += (a - c.cg_position) * force[1];
+        }
+        let [_, _, tx, ty] = *rotor;
+        let [_, _, txd, tyd] = *rate;
+        let ip = self.geometry.crank_inertia;
+        let accel = [
+            fx / c.mass,
+            fy / c.mass,
+            (mx - ip * (d.acceleration * ty + d.speed * tyd)) / c.transverse_inertia,
+            (my + ip * (d.acceleration * tx + d.speed * txd)) / c.transverse_inertia,
+        ];
+        let v = self.journal_points(rate);
+        let power = (0..2).map(|i| film[i][0] * v[i][0] + film[i][1] * v[i][1]).sum();
+        (accel, power)
+    }
+
+    /// Main journal centres from the rotor's (x_G, y_G, θ_x, θ_y), or their velocities from its rates.
+    fn journal_points(&self, rotor: &[f64; 4]) -> [[f64; 2]; 2] {
+        let c = &self.crankshaft;
+        let [x, y, tx, ty] = *rotor;
         let at = |a: f64| [x + (a - c.cg_position) * tx, y + (a - c.cg_position) * ty];
         [at(c.bearing1_position), at(c.bearing2_position)]
     }
 
-    fn journal_velocities(&self, s: &CrankState) -> [[f64; 2]; 2] {
-        let c = &self.crankshaft;
-        let [x, y, tx, ty] = s.rotor_rate;
-        let at = |a: f64| [x + (a - c.cg_position) * tx, y + (a - c.cg_position) * ty];
-        [at(c.bearing1_position), at(c.bearing2_position)]
-    }
-
-    /// Internal steps that keep classical Runge–Kutta stable on the linearised films: h·c/m ≤ 1
-    /// and h·√(k/m) ≤ 1 (its stability region reaches 2.78 on the negative real axis and 2.83 on
-    /// the imaginary one), m the smallest mass a journal's film moves — half the rotor's mass, or
-    /// its transverse inertia over the squared lever from the centre of mass.
+    /// Internal rotor steps that keep classical Runge–Kutta stable on the linearised films over
+    /// `dt`: h·c/m ≤ 1 and h·√(k/m) ≤ 1 (its stability region reaches 2.78 on the negative real
+    /// axis and 2.83 on the imaginary one), m the smallest mass a journal's film moves — half the
+    /// rotor's mass, or its transverse inertia over the squared lever from the centre of mass.
     pub fn film_steps(&self, f: &Feedback, dt: f64) -> usize {
         let c = &self.crankshaft;
         if !c.floating {
@@ -316,25 +351,32 @@ impl CrankTrain {
     }
 
     /// Advances the state over `dt` with the feedback held, in classical Runge–Kutta steps of at
-    /// most `max_step_angle` of crank rotation (and at least one step).
+    /// most `max_step_angle` of crank rotation (and at least one step). The rotation does not
+    /// depend on the floating rotor, the rotor on the rotation only through its drive (applied
+    /// forces and moments, speed and acceleration), so over each step the rotor is subcycled
+    /// in Runge–Kutta steps as short as its films need (`film_steps`) with the drive
+    /// interpolated quadratically through the rotation's stages at the step's start, middle
+    /// (the mean of its two middle stages) and end: a film-limited step costs the rotor's few
+    /// operations instead of the slider–crank's kinematics and gas force.
     pub fn advance(&self, s: &mut CrankState, f: &Feedback, dt: f64) {
         let speed = s.speed.abs().max(self.reference_speed.abs()).max(1.0);
-        let n = super::substeps(speed * dt, self.max_step_angle).max(self.film_steps(f, dt));
+        let n = super::substeps(speed * dt, self.max_step_angle);
         let h = dt / n as f64;
         let add = |a: &CrankState, b: &CrankState, w: f64| CrankState {
             angle: a.angle + w * b.angle,
             speed: a.speed + w * b.speed,
-            rotor: std::array::from_fn(|i| a.rotor[i] + w * b.rotor[i]),
-            rotor_rate: std::array::from_fn(|i| a.rotor_rate[i] + w * b.rotor_rate[i]),
             work: a.work + w * b.work,
+            ..*a
         };
+        let floating = self.crankshaft.floating;
+        let rotor_steps = if floating { self.film_steps(f, h) } else { 0 };
         // The films gave their forces (and linearisation) at the journal motion of the start.
         let reference = self.journal_motion(s);
         for _ in 0..n {
-            let k1 = self.rate(s, f, &reference);
-            let k2 = self.rate(&add(s, &k1, h / 2.0), f, &reference);
-            let k3 = self.rate(&add(s, &k2, h / 2.0), f, &reference);
-            let k4 = self.rate(&add(s, &k3, h), f, &reference);
+            let (k1, d1) = self.rotation_rate(s, f);
+            let (k2, d2) = self.rotation_rate(&add(s, &k1, h / 2.0), f);
+            let (k3, d3) = self.rotation_rate(&add(s, &k2, h / 2.0), f);
+            let (k4, d4) = self.rotation_rate(&add(s, &k3, h), f);
             let mut next = add(s, &k1, h / 6.0);
             next = add(&next, &k2, h / 3.0);
             next = add(&next, &k3, h / 3.0);
@@ -344,8 +386,40 @@ impl CrankTrain {
                 next.angle = s.angle + s.speed * h;
                 next.speed = s.speed;
             }
+            if floating {
+                let middle = d2.mean(&d3);
+                let work = self.subcycle_rotor(&mut next, s, [&d1, &middle, &d4], h, rotor_steps, f, &reference);
+                next.work += work;
+            }
             *s = next;
         }
+    }
+
+    /// The rotor of `from` over h in `steps` Runge–Kutta steps into `to`, driven by the quadratic
+    /// through `drive` at 0, h/2 and h; returns the film forces' work on the journals.
+    #[allow(clippy::too_many_arguments)]
+    fn subcycle_rotor(&self, to: &mut CrankState, from: &CrankState, drive: [&RotorDrive; 3], h: f64, steps: usize, f: &Feedback, reference: &[JournalMotion; 2]) -> f64 {
+        let at = |tau: f64| RotorDrive::quadratic(drive, tau / h);
+        let rate = |q: &[f64; 4], v: &[f64; 4], tau: f64| self.rotor_rate(q, v, &at(tau), f, reference);
+        let axpy = |a: &[f64; 4], b: &[f64; 4], w: f64| -> [f64; 4] { std::array::from_fn(|i| a[i] + w * b[i]) };
+        let dh = h / steps as f64;
+        let (mut q, mut v, mut work) = (from.rotor, from.rotor_rate, 0.0);
+        for j in 0..steps {
+            let tau = j as f64 * dh;
+            let (a1, p1) = rate(&q, &v, tau);
+            let (q2, v2) = (axpy(&q, &v, dh / 2.0), axpy(&v, &a1, dh / 2.0));
+            let (a2, p2) = rate(&q2, &v2, tau + dh / 2.0);
+            let (q3, v3) = (axpy(&q, &v2, dh / 2.0), axpy(&v, &a2, dh / 2.0));
+            let (a3, p3) = rate(&q3, &v3, tau + dh / 2.0);
+            let (q4, v4) = (axpy(&q, &v3, dh), axpy(&v, &a3, dh));
+            let (a4, p4) = rate(&q4, &v4, tau + dh);
+            q = std::array::from_fn(|i| q[i] + dh / 6.0 * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]));
+            v = std::array::from_fn(|i| v[i] + dh / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]));
+            work += dh / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
+        }
+        to.rotor = q;
+        to.rotor_rate = v;
+        work
     }
 
     pub fn outputs(&self, s: &CrankState, f: &Feedback) -> CrankOutputs {
@@ -397,8 +471,8 @@ impl CrankTrain {
                 SpeedMode::Prescribed => 0.0,
                 SpeedMode::Dynamic => self.load(w),
             },
-            journal: self.journal_positions(s),
-            journal_velocity: self.journal_velocities(s),
+            journal: self.journal_points(&s.rotor),
+            journal_velocity: self.journal_points(&s.rotor_rate),
             kinetic_energy: 0.5 * j * w * w + rotor_energy,
             potential_energy: self.geometry.potential_energy(&k)
                 + if c.floating { c.mass * self.geometry.gravity * s.rotor[0] } else { 0.0 },
@@ -557,7 +631,7 @@ mod tests {
         let c = [4e6, 5e5, 5e5, 3e6];
         let film = |r: [f64; 2], v: [f64; 2]| [-k[0] * r[0] - k[1] * r[1] - c[0] * v[0] - c[1] * v[1], -k[2] * r[0] - k[3] * r[1] - c[2] * v[0] - c[3] * v[1]];
         let feedback = |e: &CrankTrain, s: &CrankState, linearised: bool| {
-            let (r, v) = (e.journal_positions(s), e.journal_velocities(s));
+            let (r, v) = (e.journal_points(&s.rotor), e.journal_points(&s.rotor_rate));
             let mut f = Feedback { bearing_force: [film(r[0], v[0]), film(r[1], v[1])], ..Default::default() };
             if linearised {
                 f.bearing_stiffness = [k; 2];
@@ -589,6 +663,41 @@ mod tests {
             }
             let grown = held.rotor.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             assert!(!(grown < 100.0 * size), "the held force stayed stable ({grown:e}): the test is not stiff enough");
+        }
+    }
+
+    /// The subcycled rotor, driven by the quadratic through the rotation's stages, moves as a
+    /// rotor stepped together with the rotation at 1/64 of the step: the speed integrated under
+    /// gas (gyroscopic moments changing with it), stiff linearised films (K as in the test
+    /// above, C ten times its; 18 rotor steps per 20 µs rotation step), 40 communication steps
+    /// of 100 µs, at two firing pressures. Rotor, speed and work agree to 1e-6 of their size
+    /// (measured 6e-9 in the rotor, 4e-8 in the work; a drive interpolated linearly between the
+    /// step's ends leaves 1.2e-6 and fails).
+    #[test]
+    fn the_subcycled_rotor_follows_the_rotation_it_is_driven_by() {
+        let k = [2e9, 3e8, -3e8, 1.5e9];
+        let c = [4e7, 5e6, 5e6, 3e7];
+        for peak in [30e5, 60e5] {
+            let e = engine(SpeedMode::Dynamic, peak, true);
+            let fine = CrankTrain { max_step_angle: e.max_step_angle / 64.0, ..e.clone() };
+            let mut start = e.initial_state(0.3, 188.5);
+            start.rotor = [5e-6, -3e-6, 1e-5, 0.0];
+            start.rotor_rate = [1e-3, 0.0, 0.0, -2e-3];
+            let f = Feedback { bearing_stiffness: [k; 2], bearing_damping: [c; 2], bearing_force: [[-2e3, 500.0], [1e3, -800.0]], ..Default::default() };
+            assert!(e.film_steps(&f, 2e-5) > 10, "stiff enough to subcycle");
+            let (mut a, mut b) = (start, start);
+            for _ in 0..40 {
+                e.advance(&mut a, &f, 1e-4);
+                fine.advance(&mut b, &f, 1e-4);
+            }
+            let size = b.rotor.iter().chain(&start.rotor).fold(0.0f64, |m, x| m.max(x.abs()));
+            let worst = (0..4).map(|i| (a.rotor[i] - b.rotor[i]).abs() / size).fold(0.0, f64::max);
+            println!("peak {peak}: rotor {worst:.2e}, speed {:.2e}, work {:.2e}", (a.speed - b.speed).abs() / b.speed, (a.work - b.work).abs() / b.work.abs());
+            for i in 0..4 {
+                assert!((a.rotor[i] - b.rotor[i]).abs() < 1e-6 * size, "rotor[{i}]: {:e} vs {:e}", a.rotor[i], b.rotor[i]);
+            }
+            assert!((a.speed - b.speed).abs() < 1e-6 * b.speed, "speed {} vs {}", a.speed, b.speed);
+            assert!((a.work - b.work).abs() < 1e-6 * b.work.abs(), "work {} vs {}", a.work, b.work);
         }
     }
 
