@@ -655,6 +655,10 @@ impl SecondaryMotion {
         let mut solved = None;
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
+            // Where the step's start was solved from: a failed step's iterates may have left the
+            // film's warm start far from it (a diverging Newton), where an iterative film need not
+            // find its way back.
+            let warm = film.warm_start();
             match self.euler(film, &x, &v, &mut start, step, p, &mut lin, &mut rate, count) {
                 Ok(Step { position, velocity, loads, error: err }) if cfg.fixed || err <= 1.0 => {
                     film.accept();
@@ -686,6 +690,7 @@ impl SecondaryMotion {
                     if h < cfg.min_step {
                         return Err(format!("the secondary motion cannot be resolved with steps above {} s: {e}", cfg.min_step));
                     }
+                    film.set_warm_start(&warm)?;
                     let loads = self.fresh(film, &mut start, &x, &v, p, count)?;
                     lin = self.linearise(film, &x, &v, p, loads, count)?;
                 }

@@ -6,6 +6,7 @@
 //! gave up (that build failed the run here).
 
 use piston_skirt::{film, PistonSkirt};
+use tribodyn::fmus::piston_skirt::{SkirtedPiston, PARAMETERS};
 use std::path::PathBuf;
 use tribodyn::fmi2::{Context, Model, Values};
 use tribodyn::master::ssv::ParameterSet;
@@ -44,4 +45,44 @@ fn the_gasoline_engines_stiffest_compliant_film_converges() {
     let again = f.loads(&position, &operating).unwrap();
     assert_eq!(f.last_iterations, 2);
     assert_eq!(again, l);
+}
+
+/// The recorded steps: step size, the inputs of each, the state at the first.
+fn recorded_steps() -> (f64, Vec<[f64; 4]>, Vec<f64>) {
+    let text = std::fs::read_to_string(here("tests/data/gasoline_compliant_failed_step.txt")).unwrap();
+    let (mut step, mut inputs, mut state, mut in_state) = (0.0, Vec::new(), Vec::new(), false);
+    for line in text.lines() {
+        if let Some(s) = line.strip_prefix("# step ") {
+            step = s.parse().unwrap();
+        } else if line == "# state" {
+            in_state = true;
+        } else if !line.starts_with('#') {
+            let x: Vec<f64> = line.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            if in_state { state.push(x[0]) } else { inputs.push([x[0], x[1], x[2], x[3]]) }
+        }
+    }
+    (step, inputs, state)
+}
+
+// Steps 785 to 804 of the gasoline engine's compliant run. At step 799 a step's Newton iteration
+// stopped contracting, its iterates having moved the film's warm start; the film at the step's
+// start was then solved from there and could not get back (no finite pressure along the path).
+// A failed step now restores the warm start it began with, and the run goes on (that build
+// failed here).
+#[test]
+fn a_failed_compliant_step_retries_from_the_film_it_started_from() {
+    let set = ParameterSet::read(&here("../../fmu/systems/liner_vibration_gasoline_skirt.ssv")).unwrap();
+    let mut v = Values::from_table(&PARAMETERS);
+    let info = tribodyn::fmi2::ModelInfo { variables: &PARAMETERS, ..*PistonSkirt::info() };
+    set.apply(&info, &mut v).unwrap();
+    v.integers[film::ivr::COMPLIANCE as usize] = 1;
+    let mut piston = SkirtedPiston::new(&v, &Context { resources: None }).unwrap();
+    let (step, inputs, state) = recorded_steps();
+    assert_eq!(inputs.len(), 20);
+    piston.set_state_values(&state).unwrap();
+    for (n, k) in inputs.iter().enumerate() {
+        let p = piston.primary(k[0], k[1], k[2], k[3], [0.0, 0.0]);
+        let o = piston.advance(&p, step).unwrap_or_else(|e| panic!("step {}: {e}", 785 + n));
+        assert!(o.loads.min_film_thrust > 0.0, "step {}: {:?}", 785 + n, o.loads);
+    }
 }
