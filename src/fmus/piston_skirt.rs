@@ -189,7 +189,7 @@ impl Seen {
 /// proposed step, whether a Newton linearisation is kept, and its 18 terms, whether the film
 /// forces at the end of the last step are kept, and their 3 terms; the Newton iteration's rate;
 /// whether the loads the last step ended on are kept, and what they are (`Seen`).
-const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1 + 1 + Seen::LEN;
+const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1 + 1 + Seen::LEN + 4;
 
 impl SkirtedPiston {
     pub fn new(v: &Values, context: &Context) -> Result<Self, String> {
@@ -225,6 +225,8 @@ impl SkirtedPiston {
             Some(seen) => seen.to_values(&mut x),
             None => x.extend([0.0; Seen::LEN]),
         }
+        x.extend(s.previous_velocity);
+        x.push(s.previous_step);
         x.extend(self.film.warm_start());
         x
     }
@@ -241,7 +243,17 @@ impl SkirtedPiston {
         }
         let linearisation = (x[7] != 0.0).then(|| std::array::from_fn(|k| x[8 + k]));
         let end_forces = (x[26] != 0.0).then(|| FilmForces::from_array([x[27], x[28], x[29]]));
-        let state = SecondaryState { position: [x[0], x[1], x[2]], velocity: [x[3], x[4], x[5]], next_step: x[6], linearisation, end_forces, newton_rate: x[30] };
+        let h = 32 + Seen::LEN;
+        let state = SecondaryState {
+            position: [x[0], x[1], x[2]],
+            velocity: [x[3], x[4], x[5]],
+            next_step: x[6],
+            linearisation,
+            end_forces,
+            newton_rate: x[30],
+            previous_velocity: [x[h], x[h + 1], x[h + 2]],
+            previous_step: x[h + 3],
+        };
         let step_loads = (x[31] != 0.0).then(|| Seen::from_values(x[32..32 + Seen::LEN].try_into().expect("within MECHANICAL_STATE")));
         let warm = &x[MECHANICAL_STATE..];
         if self.film.set_warm_start(warm).is_err() {

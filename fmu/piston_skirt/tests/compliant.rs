@@ -64,7 +64,7 @@ fn recorded_steps() -> (f64, Vec<[f64; 4]>, Vec<f64>) {
     (step, inputs, state)
 }
 
-// Steps 785 to 804 of the gasoline engine's compliant run. At step 799 a step's Newton iteration
+// Steps 765 to 784 of the gasoline engine's compliant run. At step 776 a step's Newton iteration
 // stopped contracting, its iterates having moved the film's warm start; the film at the step's
 // start was then solved from there and could not get back (no finite pressure along the path).
 // A failed step now restores the warm start it began with, and the run goes on (that build
@@ -82,7 +82,7 @@ fn a_failed_compliant_step_retries_from_the_film_it_started_from() {
     piston.set_state_values(&state).unwrap();
     for (n, k) in inputs.iter().enumerate() {
         let p = piston.primary(k[0], k[1], k[2], k[3], [0.0, 0.0]);
-        let o = piston.advance(&p, step).unwrap_or_else(|e| panic!("step {}: {e}", 785 + n));
-        assert!(o.loads.min_film_thrust > 0.0, "step {}: {:?}", 785 + n, o.loads);
+        let o = piston.advance(&p, step).unwrap_or_else(|e| panic!("step {}: {e}", 765 + n));
+        assert!(o.loads.min_film_thrust > 0.0, "step {}: {:?}", 765 + n, o.loads);
     }
 }
