@@ -666,38 +666,84 @@ mod tests {
         }
     }
 
-    /// The subcycled rotor, driven by the quadratic through the rotation's stages, moves as a
-    /// rotor stepped together with the rotation at 1/64 of the step: the speed integrated under
-    /// gas (gyroscopic moments changing with it), stiff linearised films (K as in the test
-    /// above, C ten times its; 18 rotor steps per 20 µs rotation step), 40 communication steps
-    /// of 100 µs, at two firing pressures. Rotor, speed and work agree to 1e-6 of their size
-    /// (measured 6e-9 in the rotor, 4e-8 in the work; a drive interpolated linearly between the
-    /// step's ends leaves 1.2e-6 and fails).
+    /// The crank train and its rotor as one system stepped by classical Runge–Kutta in `n` steps
+    /// over dt — the rotor's drive taken at every stage's own state — the integration before the
+    /// rotor was subcycled; returns the state and, apart, the film forces' work on the journals.
+    fn coupled_reference(e: &CrankTrain, s: &CrankState, f: &Feedback, dt: f64, n: usize) -> (CrankState, f64) {
+        let reference = e.journal_motion(s);
+        let rate = |s: &CrankState| -> (CrankState, f64) {
+            let (mut r, d) = e.rotation_rate(s, f);
+            let (accel, power) = e.rotor_rate(&s.rotor, &s.rotor_rate, &d, f, &reference);
+            r.rotor = s.rotor_rate;
+            r.rotor_rate = accel;
+            (r, power)
+        };
+        let add = |a: &CrankState, b: &CrankState, w: f64| CrankState {
+            angle: a.angle + w * b.angle,
+            speed: a.speed + w * b.speed,
+            rotor: std::array::from_fn(|i| a.rotor[i] + w * b.rotor[i]),
+            rotor_rate: std::array::from_fn(|i| a.rotor_rate[i] + w * b.rotor_rate[i]),
+            work: a.work + w * b.work,
+        };
+        let (mut s, mut film_work) = (*s, 0.0);
+        let h = dt / n as f64;
+        for _ in 0..n {
+            let (k1, p1) = rate(&s);
+            let (k2, p2) = rate(&add(&s, &k1, h / 2.0));
+            let (k3, p3) = rate(&add(&s, &k2, h / 2.0));
+            let (k4, p4) = rate(&add(&s, &k3, h));
+            let mut next = add(&s, &k1, h / 6.0);
+            next = add(&next, &k2, h / 3.0);
+            next = add(&next, &k3, h / 3.0);
+            next = add(&next, &k4, h / 6.0);
+            next.work += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
+            film_work += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
+            s = next;
+        }
+        (s, film_work)
+    }
+
+    /// The subcycled rotor, driven by the quadratic through the rotation's stages, moves as the
+    /// rotor and rotation stepped together (`coupled_reference`) in the same rotor steps, the
+    /// drive then taken at every stage's own state: the speed integrated under gas (gyroscopic moments changing with it), 40
+    /// communication steps of 100 µs, at two firing pressures, on a stiff film (K as in the test
+    /// above, C ten times its: quasi-static journals, 18 rotor steps per 20 µs rotation step) and
+    /// a soft one (K/100, C/40: the journals ring, damping ratio about 0.7, one rotor step per
+    /// rotation step). Rotor within 5e-9 of its size, the films' work within 1e-7 of itself
+    /// (measured at most 2.0e-9 and 9.8e-9; the middle drive from one of the two middle stages
+    /// instead of their mean leaves 1.4e-8 in the rotor, a drive interpolated linearly between
+    /// the step's ends 1.2e-6: both fail).
     #[test]
     fn the_subcycled_rotor_follows_the_rotation_it_is_driven_by() {
-        let k = [2e9, 3e8, -3e8, 1.5e9];
-        let c = [4e7, 5e6, 5e6, 3e7];
-        for peak in [30e5, 60e5] {
-            let e = engine(SpeedMode::Dynamic, peak, true);
-            let fine = CrankTrain { max_step_angle: e.max_step_angle / 64.0, ..e.clone() };
-            let mut start = e.initial_state(0.3, 188.5);
-            start.rotor = [5e-6, -3e-6, 1e-5, 0.0];
-            start.rotor_rate = [1e-3, 0.0, 0.0, -2e-3];
-            let f = Feedback { bearing_stiffness: [k; 2], bearing_damping: [c; 2], bearing_force: [[-2e3, 500.0], [1e3, -800.0]], ..Default::default() };
-            assert!(e.film_steps(&f, 2e-5) > 10, "stiff enough to subcycle");
-            let (mut a, mut b) = (start, start);
-            for _ in 0..40 {
-                e.advance(&mut a, &f, 1e-4);
-                fine.advance(&mut b, &f, 1e-4);
+        for (k, c) in [([2e9, 3e8, -3e8, 1.5e9], [4e7, 5e6, 5e6, 3e7]), ([2e7, 3e6, -3e6, 1.5e7], [1e6, 1.25e5, 1.25e5, 7.5e5])] {
+            for peak in [30e5, 60e5] {
+                let e = engine(SpeedMode::Dynamic, peak, true);
+                let mut start = e.initial_state(0.3, 188.5);
+                start.rotor = [5e-6, -3e-6, 1e-5, 0.0];
+                start.rotor_rate = [1e-3, 0.0, 0.0, -2e-3];
+                let f = Feedback { bearing_stiffness: [k; 2], bearing_damping: [c; 2], bearing_force: [[-2e3, 500.0], [1e3, -800.0]], ..Default::default() };
+                // The rotation does not depend on the rotor: the same engine held on its bearing
+                // centres does the same work but the films'.
+                let held = CrankTrain { crankshaft: Crankshaft { floating: false, ..e.crankshaft }, ..e.clone() };
+                let (mut a, mut b, mut film_work, mut rigid) = (start, start, 0.0, start);
+                for _ in 0..40 {
+                    e.advance(&mut a, &f, 1e-4);
+                    held.advance(&mut rigid, &f, 1e-4);
+                    // The same rotor steps as the subcycle's, so that only the drive differs.
+                    let rotation_steps = super::super::substeps(b.speed * 1e-4, e.max_step_angle);
+                    let steps = rotation_steps * e.film_steps(&f, 1e-4 / rotation_steps as f64);
+                    let (next, w) = coupled_reference(&e, &b, &f, 1e-4, steps);
+                    b = next;
+                    film_work += w;
+                }
+                let size = b.rotor.iter().chain(&start.rotor).fold(0.0f64, |m, x| m.max(x.abs()));
+                let worst = (0..4).map(|i| (a.rotor[i] - b.rotor[i]).abs() / size).fold(0.0, f64::max);
+                let work = ((a.work - rigid.work) - film_work).abs() / film_work.abs();
+                println!("C {:e}, peak {peak}: rotor {worst:.2e}, work {work:.2e} of the films' {film_work:.3e} J", c[0]);
+                assert!(worst < 5e-9, "rotor off by {worst:e} of its size: {:?} vs {:?}", a.rotor, b.rotor);
+                assert!(work < 1e-7, "work off by {work:e} of the films' work");
+                assert!((a.speed - b.speed).abs() < 1e-9 * b.speed, "speed {} vs {}", a.speed, b.speed);
             }
-            let size = b.rotor.iter().chain(&start.rotor).fold(0.0f64, |m, x| m.max(x.abs()));
-            let worst = (0..4).map(|i| (a.rotor[i] - b.rotor[i]).abs() / size).fold(0.0, f64::max);
-            println!("peak {peak}: rotor {worst:.2e}, speed {:.2e}, work {:.2e}", (a.speed - b.speed).abs() / b.speed, (a.work - b.work).abs() / b.work.abs());
-            for i in 0..4 {
-                assert!((a.rotor[i] - b.rotor[i]).abs() < 1e-6 * size, "rotor[{i}]: {:e} vs {:e}", a.rotor[i], b.rotor[i]);
-            }
-            assert!((a.speed - b.speed).abs() < 1e-6 * b.speed, "speed {} vs {}", a.speed, b.speed);
-            assert!((a.work - b.work).abs() < 1e-6 * b.work.abs(), "work {} vs {}", a.work, b.work);
         }
     }
 

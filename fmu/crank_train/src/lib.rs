@@ -160,7 +160,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "CrankTrain",
     model_name: "CrankTrain",
     description: "Crank-slider kinematics and dynamics with cylinder gas pressure, bearing loads and floating main journals",
-    version: "0.1.0",
+    version: "0.2.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.13333333333333333, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
