@@ -40,8 +40,9 @@
 //! ```
 //!
 //! With the active set fixed, p is linear in ḣ_min, so (R-2) is an equation for ḣ_min at a given
-//! h_min ([`Mode::Rate`]); [`Mode::Step`] integrates it by an implicit Euler step,
-//! ḣ_min = (h_min − h_prev)/Δt, solved for h_min by Newton's method with the exact derivative of
+//! h_min ([`Mode::Rate`]); [`Mode::Step`] integrates it by an implicit step,
+//! ḣ_min = (h_min − h_prev)/Δt (implicit Euler, or BDF2 with h_prev and Δt its base and span:
+//! `RingPack::step`), solved for h_min by Newton's method with the exact derivative of
 //! the discrete load (one more back-substitution with the same factors). The squeeze term keeps
 //! the film at the reversals, where u = 0 and only ∂h/∂t carries the load.
 //!

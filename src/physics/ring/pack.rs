@@ -117,10 +117,12 @@ pub struct RingPack {
 const BDF2_MAX_STEP_RATIO: f64 = 2.0;
 
 /// Newton's start for the film a step `dt` ahead: the quadratic through the film a step `last`
-/// before, the film now and its rate now (the line of the rate without a step to go back to).
+/// before, the film now and its rate now (the line of the rate where BDF2 falls back to
+/// implicit Euler: no step to go back to, or one too short beside this one), kept within half
+/// and twice the film now.
 fn predicted_film(h: f64, h_dot: f64, before: f64, last: f64, dt: f64) -> f64 {
-    let curvature = if last > 0.0 { (before - h + h_dot * last) / (last * last) } else { 0.0 };
-    h + h_dot * dt + curvature * dt * dt
+    let curvature = if last > 0.0 && dt / last <= BDF2_MAX_STEP_RATIO { (before - h + h_dot * last) / (last * last) } else { 0.0 };
+    (h + h_dot * dt + curvature * dt * dt).clamp(0.5 * h, 2.0 * h)
 }
 
 /// The implicit step from the films `h` (now) and `before` (one step `last` earlier) over `dt`
@@ -273,7 +275,7 @@ impl RingPack {
             interring = self.gas.pressures(&self.gas_state, inputs.cylinder_pressure, self.crankcase_pressure);
             for (k, result) in last.iter_mut().enumerate() {
                 let (cond, load) = self.conditions(k, inputs, &interring);
-                let guess = predicted_film(self.h[k], self.h_dot[k], self.h_before[k], self.last_step, h).max(0.5 * self.h[k]);
+                let guess = predicted_film(self.h[k], self.h_dot[k], self.h_before[k], self.last_step, h);
                 let (base, span) = implicit_step(self.h[k], self.h_before[k], self.last_step, h);
                 let s = self.rings[k].film.solve(guess, &cond, load, Mode::Step { h_prev: base, dt: span })?;
                 self.h_before[k] = self.h[k];
