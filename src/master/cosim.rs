@@ -559,12 +559,20 @@ impl<'a> Master<'a> {
         self.slaves.iter().map(|s| (s.name().to_string(), s.busy_seconds())).collect()
     }
 
+    /// The row at t: one fmi2GetReal per run of recorded variables of the same component (the
+    /// default records every output, component by component).
     fn sample(&mut self, t: f64, recorded: &[(String, usize, u32)]) -> Result<Vec<f64>, String> {
-        let mut row = vec![t];
-        let mut value = [0.0];
-        for (_, i, vr) in recorded {
-            self.slaves[*i].get_real(&[*vr], &mut value)?;
-            row.push(value[0]);
+        let mut row = vec![0.0; recorded.len() + 1];
+        row[0] = t;
+        let mut vrs = Vec::new();
+        let mut start = 0;
+        while start < recorded.len() {
+            let component = recorded[start].1;
+            let end = start + recorded[start..].iter().take_while(|r| r.1 == component).count();
+            vrs.clear();
+            vrs.extend(recorded[start..end].iter().map(|r| r.2));
+            self.slaves[component].get_real(&vrs, &mut row[start + 1..end + 1])?;
+            start = end;
         }
         Ok(row)
     }
