@@ -113,6 +113,9 @@ pub struct FilmSolution {
 }
 
 const MAX_NEWTON: usize = 100;
+/// A step's Newton iteration stops once its update is below this fraction of the film; the
+/// film it steps to is then within about its square of the root (quadratic convergence).
+const NEWTON_ACCEPT: f64 = 1e-4;
 const MAX_ACTIVE_SET: usize = 200;
 
 /// One ring face on its grid, with the workspace of its solver.
@@ -638,18 +641,23 @@ impl RingFilm {
                     } else {
                         4.0 * lo
                     };
-                    // Converged when the update is below 1e-8 of the film: the film just solved
-                    // (at h, not the updated one) is then the step's result, consistent with h.
-                    if (next - h).abs() <= 1e-8 * h {
-                        converged = Some(it + 1);
+                    // Converged when the update is below NEWTON_ACCEPT of the film: Newton's
+                    // quadratic convergence puts the updated film within about its square (1e-8
+                    // of the film) of the root, and the step takes it; the loads and friction are
+                    // the film's just solved, at h, within the update of it.
+                    if (next - h).abs() <= NEWTON_ACCEPT * h {
+                        converged = Some((it + 1, next));
                         break;
                     }
                     h = next;
                 }
-                let Some(it) = converged else {
+                let Some((it, root)) = converged else {
                     return Err(format!("the ring film step did not converge (h_min = {h} m, dt = {dt} s)"));
                 };
-                (h, (h - h_prev) / dt, asperity_load, it)
+                let mut s = self.results(h, (h - h_prev) / dt, asperity_load, cond, it);
+                s.h_min = root;
+                s.h_dot = (root - h_prev) / dt;
+                return Ok(s);
             }
         };
         Ok(self.results(h, h_dot, asperity_load, cond, iterations))
@@ -877,6 +885,33 @@ mod tests {
             if xi_in.is_infinite() {
                 let flooded = 2.4475 * MU * u * r / load;
                 assert!((h - flooded).abs() < 3e-3 * flooded, "{h} vs 2.4475 µuR/w = {flooded}");
+            }
+        }
+    }
+
+    /// A step stops its Newton iteration at an update under 1e-4 of the film and takes the
+    /// updated film: that is the step's root to 1e-7 of the film (a second call started there
+    /// moves it by less), and the discrete balance holds there to 1e-6 of the load. From a
+    /// guess twice and half the root, sliding (u = 8 m/s) and slow (u = 0.3 m/s) near a
+    /// reversal where squeeze carries part of the load.
+    #[test]
+    fn a_step_lands_on_its_root() {
+        let (mut film, r) = barrel(2.5e-3, 1e-6, 8.0, 401);
+        for (u, dt) in [(8.0, 2e-5), (0.3, 1e-4)] {
+            let c = cond(u, f64::INFINITY);
+            let load = 2.4475 * MU * 8.0 * r / 1e-6;
+            let h_prev = 1.5e-6;
+            for factor in [2.0, 0.5] {
+                let first = film.solve(h_prev, &c, load, Mode::Step { h_prev, dt }).unwrap();
+                let guess = factor * first.h_min;
+                let s = film.solve(guess, &c, load, Mode::Step { h_prev, dt }).unwrap();
+                let again = film.solve(s.h_min, &c, load, Mode::Step { h_prev, dt }).unwrap();
+                let moved = (again.h_min - s.h_min).abs() / s.h_min;
+                assert!(moved < 1e-7, "u {u}, guess ×{factor}: a second call moved the film by {moved:e}");
+                let at = film.solve(s.h_min, &c, load, Mode::Given { h_dot: s.h_dot }).unwrap();
+                let residual = (at.film_load + at.asperity_load - load).abs() / load;
+                assert!(residual < 1e-6, "u {u}, guess ×{factor}: balance off by {residual:e} of the load");
+                println!("u {u}, guess ×{factor}: {} iterations, moved {moved:.1e}, balance {residual:.1e}", s.iterations);
             }
         }
     }
