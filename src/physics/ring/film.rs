@@ -632,7 +632,8 @@ impl RingFilm {
                         hi = hi.min(h);
                     }
                     let newton = if df < 0.0 { h - f / df } else { f64::NAN };
-                    let next = if newton > lo && newton < hi {
+                    let by_newton = newton > lo && newton < hi;
+                    let next = if by_newton {
                         newton
                     } else if hi.is_finite() && lo > 0.0 {
                         (lo * hi).sqrt()
@@ -641,11 +642,13 @@ impl RingFilm {
                     } else {
                         4.0 * lo
                     };
-                    // Converged when the update is below NEWTON_ACCEPT of the film: Newton's
+                    // Converged when a Newton update is below NEWTON_ACCEPT of the film: Newton's
                     // quadratic convergence puts the updated film within about its square (1e-8
                     // of the film) of the root, and the step takes it; the loads and friction are
-                    // the film's just solved, at h, within the update of it.
-                    if (next - h).abs() <= NEWTON_ACCEPT * h {
+                    // the film's just solved, at h, within the update of it. A bisection step
+                    // (Newton outside the bracket) converges only once the bracket is 1e-8 wide.
+                    let update = (next - h).abs();
+                    if (by_newton && update <= NEWTON_ACCEPT * h) || update <= 1e-8 * h {
                         converged = Some((it + 1, next));
                         break;
                     }
