@@ -113,9 +113,11 @@ pub struct FilmSolution {
 }
 
 const MAX_NEWTON: usize = 100;
-/// A step's Newton iteration stops once its update is below this fraction of the film; the
-/// film it steps to is then within about its square of the root (quadratic convergence).
+/// A step's Newton iteration stops once its update is below this fraction of the film (the
+/// film it steps to is then within about its square of the root: quadratic convergence) and the
+/// film just solved balances the load to `BALANCE_ACCEPT` of it (its outputs are the step's).
 const NEWTON_ACCEPT: f64 = 1e-4;
+const BALANCE_ACCEPT: f64 = 1e-5;
 const MAX_ACTIVE_SET: usize = 200;
 
 /// One ring face on its grid, with the workspace of its solver.
@@ -642,13 +644,17 @@ impl RingFilm {
                     } else {
                         4.0 * lo
                     };
-                    // Converged when a Newton update is below NEWTON_ACCEPT of the film: Newton's
-                    // quadratic convergence puts the updated film within about its square (1e-8
+                    // Converged when a Newton update is below NEWTON_ACCEPT of the film and the
+                    // film just solved balances the load to BALANCE_ACCEPT: Newton's quadratic
+                    // convergence puts the updated film within about the update's square (1e-8
                     // of the film) of the root, and the step takes it; the loads and friction are
-                    // the film's just solved, at h, within the update of it. A bisection step
-                    // (Newton outside the bracket) converges only once the bracket is 1e-8 wide.
+                    // the film's just solved, at h, balanced to BALANCE_ACCEPT (an error in h
+                    // is one in the squeeze rate over the step's span, so the update alone would
+                    // leave them off by up to 5e-3). A bisection step (Newton outside the
+                    // bracket) converges only once the bracket is 1e-8 wide.
                     let update = (next - h).abs();
-                    if (by_newton && update <= NEWTON_ACCEPT * h) || update <= 1e-8 * h {
+                    let balanced = f.abs() <= BALANCE_ACCEPT * load.abs();
+                    if (by_newton && balanced && update <= NEWTON_ACCEPT * h) || update <= 1e-8 * h {
                         converged = Some((it + 1, next));
                         break;
                     }
@@ -892,9 +898,11 @@ mod tests {
         }
     }
 
-    /// A step stops its Newton iteration at an update under 1e-4 of the film and takes the
-    /// updated film: that is the step's root to 1e-7 of the film (a second call started there
-    /// moves it by less), and the discrete balance holds there to 1e-6 of the load. From a
+    /// A step stops its Newton iteration at an update under 1e-4 of the film, with the film
+    /// solved balancing the load to 1e-5, and takes the updated film: that is the step's root to
+    /// 1e-7 of the film (a second call started there moves it by less), the discrete balance
+    /// holds there to 1e-6 of the load, and the step's own loads balance to 1e-5 (from a guess
+    /// 5e-5 off the root, which one update would accept without the balance test). From a
     /// guess twice and half the root, sliding (u = 8 m/s) and slow (u = 0.3 m/s) near a
     /// reversal where squeeze carries part of the load.
     #[test]
@@ -915,6 +923,14 @@ mod tests {
                 let residual = (at.film_load + at.asperity_load - load).abs() / load;
                 assert!(residual < 1e-6, "u {u}, guess ×{factor}: balance off by {residual:e} of the load");
                 println!("u {u}, guess ×{factor}: {} iterations, moved {moved:.1e}, balance {residual:.1e}", s.iterations);
+            }
+            // From a guess just off the root (one Newton update of 5e-5 of the film), the step's
+            // own loads balance the load to BALANCE_ACCEPT.
+            let root = film.solve(h_prev, &c, load, Mode::Step { h_prev, dt }).unwrap().h_min;
+            for offset in [5e-5, -5e-5] {
+                let s = film.solve(root * (1.0 + offset), &c, load, Mode::Step { h_prev, dt }).unwrap();
+                let own = (s.film_load + s.asperity_load - load).abs() / load;
+                assert!(own <= 1e-5, "u {u}, offset {offset}: the step's loads off the balance by {own:e}");
             }
         }
     }
