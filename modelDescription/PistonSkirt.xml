@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{9295e7ac-5a48-2481-1af7-13ce2f80ebc8}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.4.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{5a944990-12f5-7212-094f-6c9a40690e0f}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.5.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonSkirt" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">

@@ -188,7 +188,9 @@ impl Seen {
 /// The mechanical part of [`SkirtedPiston::state_values`]: position and velocity (3 each), the
 /// proposed step, whether a Newton linearisation is kept, and its 18 terms, whether the film
 /// forces at the end of the last step are kept, and their 3 terms; the Newton iteration's rate;
-/// whether the loads the last step ended on are kept, and what they are (`Seen`).
+/// whether the loads the last step ended on are kept, and what they are (`Seen`); the velocity
+/// at the start of the last accepted step (3) and that step's length (the position error's
+/// history).
 const MECHANICAL_STATE: usize = 7 + 1 + 18 + 1 + 3 + 1 + 1 + Seen::LEN + 4;
 
 impl SkirtedPiston {
@@ -208,8 +210,8 @@ impl SkirtedPiston {
     }
 
     /// The state as numbers: the mechanical state (position, velocity, proposed step, the kept
-    /// linearisation, the film forces carried to the next step, the loads it ended on), then
-    /// the film's warm start.
+    /// linearisation, the film forces carried to the next step, the loads it ended on, the last
+    /// accepted step's start velocity and length), then the film's warm start.
     pub fn state_values(&self) -> Vec<f64> {
         let s = &self.state;
         let mut x = s.position.to_vec();

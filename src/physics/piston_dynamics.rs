@@ -500,7 +500,7 @@ impl SecondaryMotion {
     /// position the trapezoidal rule's own error, h³ v̈/12, and the half step times the
     /// velocity's error, ½h e_v; v̈ is the second divided difference of the velocities at the
     /// last accepted step's start, this step's start and its end (`history`; without a last
-    /// step, backward Euler's ½h (v' − v), which bounds it). On the E6 engine system the position
+    /// step, backward Euler's ½h (v' − v), a conservative estimate). On the E6 engine system the position
     /// estimate stays below the velocity's (median 0.47 of it, at most 1.4).
     #[allow(clippy::too_many_arguments)]
     fn euler(
@@ -676,16 +676,17 @@ impl SecondaryMotion {
         let mut rate = state.newton_rate;
         let (mut previous_velocity, mut previous_step) = (Vector3::from(state.previous_velocity), state.previous_step);
         let mut solved = None;
+        // Where the step's start was solved from, restored before a rejected or failed step is
+        // retried: its iterates may have left the film's warm start far from the start (a
+        // diverging Newton), where an iterative film need not find its way back.
+        let mut warm = film.warm_start();
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
-            // Where the step's start was solved from: a failed step's iterates may have left the
-            // film's warm start far from it (a diverging Newton), where an iterative film need not
-            // find its way back.
-            let warm = film.warm_start();
             let history = (previous_step > 0.0).then_some((&previous_velocity, previous_step));
             match self.euler(film, &x, &v, &mut start, step, p, &mut lin, &mut rate, history, count) {
                 Ok(Step { position, velocity, loads, error: err }) if cfg.fixed || err <= 1.0 => {
                     film.accept();
+                    warm = film.warm_start();
                     (previous_velocity, previous_step) = (v, step);
                     x = position;
                     v = velocity;
@@ -704,6 +705,7 @@ impl SecondaryMotion {
                     h = step * (0.9 / err.sqrt()).clamp(0.1, 0.5);
                     // The error estimate takes the start's forces: carried over from the last
                     // inputs, their change would stay in every shorter retry's estimate.
+                    film.set_warm_start(&warm)?;
                     self.fresh(film, &mut start, &x, &v, p, count)?;
                 }
                 Err(e) => {
