@@ -277,21 +277,23 @@ impl CrankTrain {
             SpeedMode::Dynamic => f.bearing_friction_torque - self.load(s.speed),
         };
         let piston_power = (gas + f.piston_friction_force) * k.z[1] * s.speed;
-        let [(rod, _), (weight, _)] = self.applied_forces(&loads);
+        let (applied, moment) = self.resultant(([0.0; 2], [0.0; 2]), self.applied_forces(&loads));
         let rate = CrankState { angle: s.speed, speed: accel, work: piston_power + torque * s.speed, ..CrankState::default() };
-        (rate, RotorDrive { applied: [rod[0] + weight[0], rod[1] + weight[1]], moment: self.applied_moment(&loads), speed: s.speed, acceleration: accel })
+        (rate, RotorDrive { applied, moment, speed: s.speed, acceleration: accel })
     }
 
-    /// The moments about the centre of mass of the applied forces (rod force, weight), about x
-    /// and y as in the module's rotor equations.
-    fn applied_moment(&self, loads: &Loads) -> [f64; 2] {
-        let c = &self.crankshaft;
-        let mut m = [0.0; 2];
-        for ([x, y], a) in self.applied_forces(loads) {
-            m[0] += (a - c.cg_position) * x;
-            m[1] += (a - c.cg_position) * y;
+    /// `start` (a force and its moments about the centre of mass, about x and y as in the
+    /// module's rotor equations) plus the forces given with their axial positions.
+    fn resultant(&self, start: ([f64; 2], [f64; 2]), forces: [([f64; 2], f64); 2]) -> ([f64; 2], [f64; 2]) {
+        let cg = self.crankshaft.cg_position;
+        let (mut force, mut moment) = start;
+        for ([x, y], a) in forces {
+            force[0] += x;
+            force[1] += y;
+            moment[0] += (a - cg) * x;
+            moment[1] += (a - cg) * y;
         }
-        m
+        (force, moment)
     }
 
     /// The floating rotor's accelerations (ẍ_G, ÿ_G, θ̈_x, θ̈_y) under the drive and the
@@ -299,14 +301,7 @@ impl CrankTrain {
     fn rotor_rate(&self, rotor: &[f64; 4], rate: &[f64; 4], d: &RotorDrive, f: &Feedback, reference: &[JournalMotion; 2]) -> ([f64; 4], f64) {
         let c = &self.crankshaft;
         let film = self.bearing_forces(rotor, rate, f, reference);
-        let (mut fx, mut fy) = (d.applied[0], d.applied[1]);
-        let (mut mx, mut my) = (d.moment[0], d.moment[1]);
-        for (force, a) in [(film[0], c.bearing1_position), (film[1], c.bearing2_position)] {
-            fx += force[0];
-            fy += force[1];
-            mx += (a - c.cg_position) * force[0];
-            my += (a - c.cg_position) * force[1];
-        }
+        let ([fx, fy], [mx, my]) = self.resultant((d.applied, d.moment), [(film[0], c.bearing1_position), (film[1], c.bearing2_position)]);
         let [_, _, tx, ty] = *rotor;
         let [_, _, txd, tyd] = *rate;
         let ip = self.geometry.crank_inertia;
@@ -359,8 +354,7 @@ impl CrankTrain {
     /// (the mean of its two middle stages) and end: a film-limited step costs the rotor's few
     /// operations instead of the slider–crank's kinematics and gas force.
     pub fn advance(&self, s: &mut CrankState, f: &Feedback, dt: f64) {
-        let speed = s.speed.abs().max(self.reference_speed.abs()).max(1.0);
-        let n = super::substeps(speed * dt, self.max_step_angle);
+        let n = self.rotation_steps(s, dt);
         let h = dt / n as f64;
         let add = |a: &CrankState, b: &CrankState, w: f64| CrankState {
             angle: a.angle + w * b.angle,
@@ -393,6 +387,13 @@ impl CrankTrain {
             }
             *s = next;
         }
+    }
+
+    /// The rotation steps `advance` takes over dt from s: at most `max_step_angle` each, at the
+    /// larger of the speed and the reference speed.
+    fn rotation_steps(&self, s: &CrankState, dt: f64) -> usize {
+        let speed = s.speed.abs().max(self.reference_speed.abs()).max(1.0);
+        super::substeps(speed * dt, self.max_step_angle)
     }
 
     /// The rotor of `from` over h in `steps` Runge–Kutta steps into `to`, driven by the quadratic
@@ -730,7 +731,7 @@ mod tests {
                     e.advance(&mut a, &f, 1e-4);
                     held.advance(&mut rigid, &f, 1e-4);
                     // The same rotor steps as the subcycle's, so that only the drive differs.
-                    let rotation_steps = super::super::substeps(b.speed * 1e-4, e.max_step_angle);
+                    let rotation_steps = e.rotation_steps(&b, 1e-4);
                     let steps = rotation_steps * e.film_steps(&f, 1e-4 / rotation_steps as f64);
                     let (next, w) = coupled_reference(&e, &b, &f, 1e-4, steps);
                     b = next;
