@@ -116,12 +116,19 @@ pub struct RingPack {
 /// variable-step formula is zero-stable below 1 + √2; a larger jump restarts with implicit Euler.
 const BDF2_MAX_STEP_RATIO: f64 = 2.0;
 
+/// ω = dt/last where a step of dt after one of `last` takes BDF2; none without a step to go
+/// back to or past the ratio limit.
+fn bdf2_ratio(last: f64, dt: f64) -> Option<f64> {
+    let omega = dt / last;
+    (last > 0.0 && omega <= BDF2_MAX_STEP_RATIO).then_some(omega)
+}
+
 /// Newton's start for the film a step `dt` ahead: the quadratic through the film a step `last`
 /// before, the film now and its rate now (the line of the rate where BDF2 falls back to
 /// implicit Euler: no step to go back to, or one too short beside this one), kept within half
 /// and twice the film now.
 fn predicted_film(h: f64, h_dot: f64, before: f64, last: f64, dt: f64) -> f64 {
-    let curvature = if last > 0.0 && dt / last <= BDF2_MAX_STEP_RATIO { (before - h + h_dot * last) / (last * last) } else { 0.0 };
+    let curvature = if bdf2_ratio(last, dt).is_some() { (before - h + h_dot * last) / (last * last) } else { 0.0 };
     (h + h_dot * dt + curvature * dt * dt).clamp(0.5 * h, 2.0 * h)
 }
 
@@ -132,8 +139,7 @@ fn predicted_film(h: f64, h_dot: f64, before: f64, last: f64, dt: f64) -> f64 {
 /// and implicit Euler (base h, span dt) without a step to go back to, past the ratio limit or
 /// where the extrapolated base would not be a film (> 0).
 fn implicit_step(h: f64, before: f64, last: f64, dt: f64) -> (f64, f64) {
-    let omega = dt / last;
-    if last > 0.0 && omega <= BDF2_MAX_STEP_RATIO {
+    if let Some(omega) = bdf2_ratio(last, dt) {
         let base = ((1.0 + omega).powi(2) * h - omega * omega * before) / (1.0 + 2.0 * omega);
         if base > 0.0 {
             return (base, (1.0 + omega) / (1.0 + 2.0 * omega) * dt);
