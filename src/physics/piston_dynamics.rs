@@ -887,6 +887,11 @@ pub(crate) mod tests {
         SecondaryMotion { piston, liner: Liner::default(), integration: Integration { tolerance, max_step, min_step: 1e-12, fixed: false } }
     }
 
+    /// Fixed steps of h without error control (for order studies).
+    fn fixed_steps(piston: Piston, h: f64) -> SecondaryMotion {
+        SecondaryMotion { piston, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } }
+    }
+
     /// Quasi-static equilibrium with the spring pads, written independently: the pads carry
     /// F_s = −k(e_t + e_b), M_s = −k(a e_t − b e_b); at rest F_s + S = 0 with S = −tan φ F_ax
     /// the rod's lateral force, and M_s + M_ext = 0 — a 2×2 linear system, solved by Cramer.
@@ -955,11 +960,11 @@ pub(crate) mod tests {
         let p = primary(20e5, 0.12, 0.0);
         let m_total = pis.piston_mass + pis.pin_mass;
         // The rod's push S = −(the film force at rest).
-        let side = -SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: 1.0, min_step: 1e-12, fixed: true } }.static_load(&p).0;
+        let side = -fixed_steps(pis, 1.0).static_load(&p).0;
         let (y_exact, v_exact) = oscillator(m_total, 2.0 * c, 2.0 * k, side, 5e-3);
         let mut errors = Vec::new();
         for h in [1e-5, 5e-6, 2.5e-6] {
-            let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } };
+            let m = fixed_steps(pis, h);
             let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
             let mut s = m.state_at(0.0, 0.0);
             for _ in 0..50 {
@@ -989,7 +994,7 @@ pub(crate) mod tests {
         let p = primary(20e5, 0.12, 0.0);
         let m_total = pis.piston_mass + pis.pin_mass;
         for (k, c) in [(1e6, 1e5), (8e6, 2e5)] {
-            let side = -SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: 1.0, min_step: 1e-12, fixed: true } }.static_load(&p).0;
+            let side = -fixed_steps(pis, 1.0).static_load(&p).0;
             // m ÿ + 2c ẏ + 2k y = S: r = (−2c ± √(4c² − 8km))/(2m), r₁ the slow root.
             let (cc, kk) = (2.0 * c, 2.0 * k);
             let r1 = (-cc + (cc * cc - 4.0 * kk * m_total).sqrt()) / (2.0 * m_total);
@@ -998,7 +1003,7 @@ pub(crate) mod tests {
             let exact = y_inf * (1.0 - (r1 * t_end).exp());
             let mut errors = Vec::new();
             for h in [4e-4, 2e-4, 1e-4] {
-                let m = SecondaryMotion { piston: pis, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } };
+                let m = fixed_steps(pis, h);
                 let mut film = SpringPads { stiffness: k, damping: c, above: 0.015, below: 0.015 };
                 let mut s = m.state_at(0.0, 0.0);
                 s.velocity[0] = -r1 * y_inf;
