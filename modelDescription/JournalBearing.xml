@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{bde468e9-7367-a3bc-7dc2-f77b78dc67cb}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.2.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{90f6c3f7-94da-0d53-ed36-33b170c74024}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.3.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -251,6 +251,22 @@
     <ScalarVariable name="damping_yy" valueReference="39" description="-dFy/dvy" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <!-- Index 46 -->
+    <ScalarVariable name="evaluated_x" valueReference="40" description="journal_x at which force_x, force_y and the coefficients hold (connect with them to an integrator that continues the force by K and C)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- Index 47 -->
+    <ScalarVariable name="evaluated_y" valueReference="41" description="journal_y at which the force and coefficients hold" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- Index 48 -->
+    <ScalarVariable name="evaluated_vx" valueReference="42" description="journal_vx at which the force and coefficients hold" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 49 -->
+    <ScalarVariable name="evaluated_vy" valueReference="43" description="journal_vy at which the force and coefficients hold" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -272,6 +288,10 @@
       <Unknown index="43" dependencies="22 23 24 25 26 27"/>
       <Unknown index="44" dependencies="22 23 24 25 26 27"/>
       <Unknown index="45" dependencies="22 23 24 25 26 27"/>
+      <Unknown index="46" dependencies="22 23 24 25 26 27"/>
+      <Unknown index="47" dependencies="22 23 24 25 26 27"/>
+      <Unknown index="48" dependencies="22 23 24 25 26 27"/>
+      <Unknown index="49" dependencies="22 23 24 25 26 27"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
@@ -292,6 +312,10 @@
       <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
       <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
       <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

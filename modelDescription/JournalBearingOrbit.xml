@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearingOrbit" guid="{e4684684-9ae3-7b9e-d58d-2997e7eff731}" description="Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out" version="0.3.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearingOrbit" guid="{14b51430-6445-71ee-8a92-16cc9b0c7cbd}" description="Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out" version="0.4.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearingOrbit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -30,6 +30,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+      <DisplayUnit name="kN/s" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -279,55 +283,67 @@
     <ScalarVariable name="journal_vy" valueReference="45" description="Journal centre velocity dy/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
+    <!-- Index 52 -->
+    <ScalarVariable name="load_rate_x" valueReference="46" description="d(load_x)/dt at load_time; the load is continued by it over a step (0: held)" causality="input" variability="continuous">
+      <Real unit="N/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 53 -->
+    <ScalarVariable name="load_rate_y" valueReference="47" description="d(load_y)/dt at load_time" causality="input" variability="continuous">
+      <Real unit="N/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 54 -->
+    <ScalarVariable name="load_time" valueReference="48" description="The time at which load and load rate hold (the sender&apos;s time: connect it with the rates)" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies="26 27 28 29"/>
-      <Unknown index="31" dependencies="26 27 28 29"/>
-      <Unknown index="32" dependencies="26 27 28 29"/>
-      <Unknown index="33" dependencies="26 27 28 29"/>
-      <Unknown index="34" dependencies="26 27 28 29"/>
-      <Unknown index="35" dependencies="26 27 28 29"/>
-      <Unknown index="36" dependencies="26 27 28 29"/>
-      <Unknown index="37" dependencies="26 27 28 29"/>
-      <Unknown index="38" dependencies="26 27 28 29"/>
-      <Unknown index="39" dependencies="26 27 28 29"/>
-      <Unknown index="40" dependencies="26 27 28 29"/>
-      <Unknown index="41" dependencies="26 27 28 29"/>
-      <Unknown index="42" dependencies="26 27 28 29"/>
-      <Unknown index="43" dependencies="26 27 28 29"/>
-      <Unknown index="44" dependencies="26 27 28 29"/>
-      <Unknown index="45" dependencies="26 27 28 29"/>
-      <Unknown index="46" dependencies="26 27 28 29"/>
-      <Unknown index="47" dependencies="26 27 28 29"/>
-      <Unknown index="48" dependencies="26 27 28 29"/>
-      <Unknown index="49" dependencies="26 27 28 29"/>
-      <Unknown index="50" dependencies="26 27 28 29"/>
-      <Unknown index="51" dependencies="26 27 28 29"/>
+      <Unknown index="30" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="31" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="32" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="33" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="34" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="35" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="36" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="37" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="38" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="39" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="40" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="41" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="42" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="43" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="44" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="45" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="46" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="47" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="48" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="49" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="50" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="51" dependencies="26 27 28 29 52 53 54"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

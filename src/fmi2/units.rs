@@ -44,6 +44,7 @@ pub static UNITS: &[UnitDef] = &[
     UnitDef { name: "kg", base: b(1, 0, 0, 0, 0), display: &[d("g", 1e3)] },
     UnitDef { name: "kg.m2", base: b(1, 2, 0, 0, 0), display: &[] },
     UnitDef { name: "N", base: b(1, 1, -2, 0, 0), display: &[d("kN", 1e-3)] },
+    UnitDef { name: "N/s", base: b(1, 1, -3, 0, 0), display: &[d("kN/s", 1e-3)] },
     UnitDef { name: "N.m", base: b(1, 2, -2, 0, 0), display: &[] },
     UnitDef { name: "N.m.s/rad", base: b(1, 2, -1, 0, -1), display: &[] },
     UnitDef { name: "N/m", base: b(1, 0, -2, 0, 0), display: &[d("kN/m", 1e-3)] },

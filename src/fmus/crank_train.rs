@@ -52,6 +52,7 @@ pub mod ivr {
     pub const PRESSURE_MODEL: u32 = 1;
     pub const HEAT_TRANSFER: u32 = 2;
     pub const FLOATING_MAINS: u32 = 3;
+    pub const BEARING_EVALUATION_POINT: u32 = 4;
 }
 
 pub mod svr {
@@ -59,7 +60,7 @@ pub mod svr {
 }
 
 /// The parameter rows, first in the CrankTrain table.
-pub const PARAMETERS: [Variable; 39] = [
+pub const PARAMETERS: [Variable; 40] = [
     Variable::parameter(vr::BORE, "bore", 0.0762).unit("m", "mm").min(0.0).describe("Cylinder bore"),
     Variable::parameter(vr::CRANK_RADIUS, "crank_radius", 0.05555).unit("m", "mm").min(0.0).describe("Crank radius (half the stroke without offsets)"),
     Variable::parameter(vr::CONROD_LENGTH, "conrod_length", 0.2413).unit("m", "mm").min(0.0).describe("Con-rod length, gudgeon pin to crank pin"),
@@ -98,6 +99,10 @@ pub const PARAMETERS: [Variable; 39] = [
     Variable::integer_parameter(ivr::PRESSURE_MODEL, "pressure_model", 1).min(0.0).max(2.0).describe("0 table from resources, 1 single-zone Wiebe, 2 motored"),
     Variable::integer_parameter(ivr::HEAT_TRANSFER, "heat_transfer", 1).min(0.0).max(1.0).describe("1 Woschni heat loss to the walls, 0 adiabatic"),
     Variable::integer_parameter(ivr::FLOATING_MAINS, "floating_mains", 0).min(0.0).max(1.0).describe("1 the crankshaft floats on the bearing-force inputs, 0 rigid mains"),
+    Variable::integer_parameter(ivr::BEARING_EVALUATION_POINT, "bearing_evaluation_point", 0)
+        .min(0.0)
+        .max(1.0)
+        .describe("Where the main-bearing forces and coefficients hold over a step: 0 at the journal motion the step starts from (a master that exchanges the connected values to a consistent point first), 1 at the bearing<n>_evaluated_* inputs (any master: connect them to the bearings' evaluated_* outputs)"),
     Variable::string_parameter(svr::PRESSURE_TABLE, "pressure_table", "ricardo_e6.csv").describe("CSV in the FMU's resources (crank_angle_deg, pressure_bar) for pressure_model 0"),
 ];
 

@@ -200,7 +200,7 @@ impl Engine {
     fn balance_big_end(&mut self) -> Result<(), String> {
         let o = self.train.outputs(&self.crank, &Feedback::default());
         if let Some(b) = &mut self.big_end {
-            let drive = Drive { load: o.crankpin_load_rod, journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
+            let drive = Drive { load: o.crankpin_load_rod, load_rate: [0.0; 2], journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
             let (journal, s) = b.orbit.balancing_velocity(&mut b.film, &b.journal, &drive, b.orbit.max_step)?;
             b.journal.velocity = journal.velocity;
             b.state = s;
@@ -292,7 +292,7 @@ impl Engine {
         self.train.advance(&mut self.crank, &f, h);
         if let Some(b) = &mut self.big_end {
             let o = self.train.outputs(&self.crank, &f);
-            let drive = Drive { load: o.crankpin_load_rod, journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
+            let drive = Drive { load: o.crankpin_load_rod, load_rate: [0.0; 2], journal_speed: o.crank_speed - o.conrod_angular_velocity, bush_speed: 0.0 };
             b.state = b.orbit.advance(&mut b.film, &mut b.journal, &drive, h)?;
         }
         if let Some(r) = &mut self.rings {

@@ -33,6 +33,8 @@ OUTPUTS = [
     "stiffness_xx", "stiffness_xy", "stiffness_yx", "stiffness_yy",
     "damping_xx", "damping_xy", "damping_yx", "damping_yy",
 ]
+# JournalBearing only: the journal motion its force and coefficients hold at.
+EVALUATED = ["evaluated_x", "evaluated_y", "evaluated_vx", "evaluated_vy"]
 
 # fmi2Status codes (FMI 2.0 standard, fmi2FunctionTypes.h).
 FMI2_OK, FMI2_WARNING, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = range(5)

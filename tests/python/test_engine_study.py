@@ -50,8 +50,8 @@ def test_cosimulation_converges_to_the_reference_at_first_order(study):
 
 def test_the_default_settings_keep_the_error_under_one_percent(study):
     """The bundled settings (Gauss–Seidel, 2 deg, the skirt one step per macro step): total
-    friction power within 1 % of the reference (the acceptance; measured 2.3e-3), every
-    conjunction within 1 % (4.8e-3, the rings); minimum films within 2 % (2.9e-3)."""
+    friction power within 1 % of the reference (the acceptance; measured 1.5e-3), every
+    conjunction within 1 % (4.7e-3, the rings); minimum films within 2 % (2.9e-3)."""
     _, table = study
     ssd = (REPO / "fmu" / "systems" / "ricardo_e6.ssd").read_text()
     master = re.search(r'<tribodyn:Master algorithm="([\w-]+)" step="([\d.e+-]+)"', ssd)

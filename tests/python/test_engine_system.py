@@ -136,10 +136,12 @@ def parameters(path):
 
 def test_the_engine_crank_set_is_the_engine_set_with_floating_mains():
     """ricardo_e6_crank.ssv (the system's one binding of the crank) equals ricardo_e6.ssv but for
-    floating_mains = 1 and the system's 0.5 deg rotation steps."""
+    floating_mains = 1, the bearing forces continued from where the bearings report them
+    (bearing_evaluation_point = 1) and the system's 0.5 deg rotation steps."""
     engine = parameters(SYSTEMS / "ricardo_e6.ssv")
     system = parameters(SYSTEMS / "ricardo_e6_crank.ssv")
     assert system.pop("floating_mains") == (f"{SSV}Integer", "1")
+    assert system.pop("bearing_evaluation_point") == (f"{SSV}Integer", "1")
     tag, value = system.pop("max_step_angle")
     assert tag == f"{SSV}Real" and math.degrees(float(value)) == pytest.approx(0.5, rel=1e-12)
     assert "max_step_angle" not in engine
@@ -299,13 +301,16 @@ def test_crf450r_system_conrod_vertical_and_side_load_after_the_pressure_peak(tm
 # build must not move them. Last-cycle mean friction power per conjunction (W, the report's
 # figure at full precision) and outputs at the end of the run, as the CSV holds them. A change
 # of the physics that moves them updates them here and says why in its commit.
-TODAYS_CYCLE_POWER = {"main1": 87.69561272285733, "main2": 97.60448060958136, "big_end": 78.89824115957099,
-                      "skirt": 34.408519031647046, "rings": 112.77651623610934}
-TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.675157186108826e-05,
-                       "big_end.min_film_thickness": 9.878711714669198e-06,
-                       "skirt.min_film_thrust": 0.00013004531201555596,
-                       "rings.ring1_min_film": 9.554741954302069e-07,
-                       "crank.crank_speed": 188.54373093239641}
+TODAYS_CYCLE_POWER = {"main1": 87.69562792648266, "main2": 97.60449703686054, "big_end": 78.55025912615191,
+                      "skirt": 34.408525358027376, "rings": 112.77653345659424}
+TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.6751558749122846e-05,
+                       "big_end.min_film_thickness": 9.68913998838574e-06,
+                       "skirt.min_film_thrust": 0.00013004412794790347,
+                       "rings.ring1_min_film": 9.554668642450327e-07,
+                       "crank.crank_speed": 188.54374555925938}
+# Moved by issue 18: the big end is loaded along the crank-pin load's rate over each macro step
+# (it held the load, a first-order error): its power 78.898 -> 78.550 W, against 78.52 W that
+# the held load converges to at finer steps; the rest follows through the friction torque (1e-7).
 
 
 def test_the_shipped_binaries_give_todays_results(default_run):

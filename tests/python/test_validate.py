@@ -13,7 +13,7 @@ import pytest
 from fmpy import dump, read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_DIR, INPUTS, INTEGER_PARAMETERS, OUTPUTS, PARAMETERS
+from conftest import EVALUATED, FMU_DIR, INPUTS, INTEGER_PARAMETERS, OUTPUTS, PARAMETERS
 
 FMUS = sorted(FMU_DIR.glob("*.fmu"))
 NO_FMU = "no-fmu-built"
@@ -155,7 +155,7 @@ def test_journal_bearing_variables(model_description):
     outputs = {n for n, v in by_name.items() if v.causality == "output"}
     assert params == set(PARAMETERS) | set(INTEGER_PARAMETERS)
     assert inputs == set(INPUTS)
-    assert outputs == set(OUTPUTS)
+    assert outputs == set(OUTPUTS) | set(EVALUATED)
     # Start values as documented (exact: they are written from the same literals).
     expected_start = {"radius": 0.025, "length": 0.02, "radial_clearance": 25e-6, "viscosity": 0.01,
                       "contact_stiffness": 1e9, "film_eccentricity_limit": 0.999,
@@ -174,6 +174,6 @@ def test_journal_bearing_variables(model_description):
         assert by_name[n].variability == "fixed"
     # Outputs depend on all six inputs (direct feedthrough, no states).
     input_vars = {by_name[n] for n in INPUTS}
-    assert len(md.outputs) == len(OUTPUTS)
+    assert len(md.outputs) == len(OUTPUTS) + len(EVALUATED)
     for unknown in md.outputs:
         assert set(unknown.dependencies) == input_vars, unknown.variable.name

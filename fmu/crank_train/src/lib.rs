@@ -5,7 +5,7 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
-use tribodyn::fmus::crank_train::{self as parameters, PARAMETERS};
+use tribodyn::fmus::crank_train::{self as parameters, ivr, PARAMETERS};
 use tribodyn::physics::crank::train::{CrankState, CrankTrain, Feedback, MAX_FILM_STEPS};
 
 /// Real value references: the parameters' (shared), then the ports in table order.
@@ -64,7 +64,13 @@ pub mod vr {
     pub const CRANKPIN_RELATIVE_SPEED: u32 = 80;
     /// `bearing<n>_stiffness_xx` … `_yy`, then `bearing<n>_damping_xx` … `_yy`, n = 1, 2: 81 … 96.
     pub const BEARING_LINEARISATION: u32 = 81;
+    /// `bearing<n>_evaluated_x`, `_y`, `_vx`, `_vy`, n = 1, 2: 97 … 104.
+    pub const BEARING_EVALUATED: u32 = 97;
+    pub const CRANKPIN_LOAD_ROD_RATE_X: u32 = 105;
+    pub const CRANKPIN_LOAD_ROD_RATE_Y: u32 = 106;
+    pub const OUTPUT_TIME: u32 = 107;
 }
+
 
 /// Outputs that depend directly on the friction inputs (through the crank acceleration and the
 /// piston's force balance); the rest follow from the state only.
@@ -86,7 +92,14 @@ const fn bearing_coefficient(k: u32, name: &'static str, unit: &'static str) -> 
         .describe("Main-bearing film coefficient (K = -dF/dx, C = -dF/dv, bearing frame) at the fed-back force; 0 holds the force over the step")
 }
 
-const PORTS: [Variable; 63] = [
+/// Where a main bearing's fed-back force and coefficients were evaluated (its `evaluated_*`).
+const fn bearing_evaluated(k: u32, name: &'static str, unit: &'static str, display: &'static str) -> Variable {
+    Variable::input(vr::BEARING_EVALUATED + k, name, 0.0)
+        .unit(unit, display)
+        .describe("Main-journal motion at which the bearing's fed-back force and coefficients hold, main-bearing frame (bearing_evaluation_point 1)")
+}
+
+const PORTS: [Variable; 74] = [
     Variable::input(vr::PISTON_FRICTION_FORCE, "piston_friction_force", 0.0).si("N").describe("Axial friction force on the piston (+z, towards the head)"),
     Variable::input(vr::BEARING_FRICTION_TORQUE, "bearing_friction_torque", 0.0).si("N.m").describe("Sum of the bearing friction torques on the crank, positive in the direction of rotation"),
     Variable::input(vr::BEARING1_FORCE_X, "bearing1_force_x", 0.0).si("N").describe("Film force on main journal 1, main-bearing frame x (floating mains)"),
@@ -152,15 +165,28 @@ const PORTS: [Variable; 63] = [
     bearing_coefficient(14, "bearing2_damping_yx", "N.s/m"),
     bearing_coefficient(15, "bearing2_damping_yy", "N.s/m"),
     Variable::output(vr::CRANKPIN_RELATIVE_SPEED, "crankpin_relative_speed").unit("rad/s", "rpm").depends_on(NONE).describe("Crank speed relative to the con-rod (the crank pin's journal speed in the con-rod frame)"),
+    // From where the crank train continues the bearing forces by their K and C over a step.
+    bearing_evaluated(0, "bearing1_evaluated_x", "m", "um"),
+    bearing_evaluated(1, "bearing1_evaluated_y", "m", "um"),
+    bearing_evaluated(2, "bearing1_evaluated_vx", "m/s", "mm/s"),
+    bearing_evaluated(3, "bearing1_evaluated_vy", "m/s", "mm/s"),
+    bearing_evaluated(4, "bearing2_evaluated_x", "m", "um"),
+    bearing_evaluated(5, "bearing2_evaluated_y", "m", "um"),
+    bearing_evaluated(6, "bearing2_evaluated_vx", "m/s", "mm/s"),
+    bearing_evaluated(7, "bearing2_evaluated_vy", "m/s", "mm/s"),
+    // With which a load-driven big end continues the crank-pin load over its step.
+    Variable::output(vr::CRANKPIN_LOAD_ROD_RATE_X, "crankpin_load_rod_rate_x").si("N/s").depends_on(FRICTION).describe("d(crankpin_load_rod_x)/dt along the motion, the inputs held"),
+    Variable::output(vr::CRANKPIN_LOAD_ROD_RATE_Y, "crankpin_load_rod_rate_y").si("N/s").depends_on(FRICTION).describe("d(crankpin_load_rod_y)/dt along the motion, the inputs held"),
+    Variable::output(vr::OUTPUT_TIME, "output_time").si("s").depends_on(NONE).describe("The time at which the outputs hold, for a receiver that continues an output by its rate (connect to the big end's load_time)"),
 ];
 
-static VARIABLES: [Variable; 102] = concat::<39, 63, 102>(PARAMETERS, PORTS);
+static VARIABLES: [Variable; 114] = concat::<40, 74, 114>(PARAMETERS, PORTS);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "CrankTrain",
     model_name: "CrankTrain",
     description: "Crank-slider kinematics and dynamics with cylinder gas pressure, bearing loads and floating main journals",
-    version: "0.2.0",
+    version: "0.3.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.13333333333333333, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -186,6 +212,10 @@ fn feedback(v: &Values) -> Feedback {
         ],
         bearing_stiffness: std::array::from_fn(|i| std::array::from_fn(|j| v.real(vr::BEARING_LINEARISATION + 8 * i as u32 + j as u32))),
         bearing_damping: std::array::from_fn(|i| std::array::from_fn(|j| v.real(vr::BEARING_LINEARISATION + 8 * i as u32 + 4 + j as u32))),
+        bearing_reference: (v.integer(ivr::BEARING_EVALUATION_POINT) == 1).then(|| {
+            let at = |i: u32| v.real(vr::BEARING_EVALUATED + i);
+            [([at(0), at(1)], [at(2), at(3)]), ([at(4), at(5)], [at(6), at(7)])]
+        }),
     }
 }
 
@@ -199,7 +229,7 @@ impl Model for CrankTrainModel {
         Ok(CrankTrainModel { train, state })
     }
 
-    fn evaluate(&mut self, v: &mut Values, _time: f64) -> Result<(), ModelError> {
+    fn evaluate(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
         let o = self.train.outputs(&self.state, &feedback(v));
         let outputs = [
             (vr::CRANK_ANGLE, o.crank_angle),
@@ -239,6 +269,9 @@ impl Model for CrankTrainModel {
             (vr::POTENTIAL_ENERGY, o.potential_energy),
             (vr::EXTERNAL_WORK, o.work),
             (vr::CRANKPIN_RELATIVE_SPEED, o.crank_speed - o.conrod_angular_velocity),
+            (vr::CRANKPIN_LOAD_ROD_RATE_X, o.crankpin_load_rod_rate[0]),
+            (vr::CRANKPIN_LOAD_ROD_RATE_Y, o.crankpin_load_rod_rate[1]),
+            (vr::OUTPUT_TIME, time),
         ];
         for (r, x) in outputs {
             v.set_real(r, x);

@@ -7,7 +7,7 @@ use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, ValueRef, Values, Variable};
 use tribodyn::fmus::bearing::{self, ports, write_ports, PARAMETERS};
 use tribodyn::physics::bearing::BearingFilm;
-use tribodyn::physics::bearing::short::JournalKinematics;
+use tribodyn::physics::bearing::short::{BearingState, JournalKinematics};
 
 /// Real value references after the shared bearing parameters; the 18 ports are consecutive from
 /// FORCE_X in `BearingState::PORTS` order.
@@ -23,6 +23,8 @@ pub mod vr {
     pub const FORCE_Y: u32 = FORCE_X + 1;
     pub const STIFFNESS_XX: u32 = FORCE_X + 10;
     pub const DAMPING_XX: u32 = FORCE_X + 14;
+    /// `evaluated_x`, `_y`, `_vx`, `_vy`: the journal motion the outputs hold at.
+    pub const EVALUATED_X: u32 = FORCE_X + 18;
 }
 
 const INPUTS: [Variable; 6] = [
@@ -34,13 +36,24 @@ const INPUTS: [Variable; 6] = [
     Variable::input(vr::BUSH_SPEED, "bush_speed", 0.0).unit("rad/s", "rpm").describe("Bush angular speed, positive from x to y"),
 ];
 
-static VARIABLES: [Variable; 45] = concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X));
+/// The journal motion at which force and coefficients were evaluated: the inputs the outputs
+/// were computed from. A plain master hands the outputs on one communication step later, when
+/// the journal has moved on; a receiving integrator continues the force from this point,
+/// F = F0 - K (x - x0) - C (v - v0), so that the delay costs second order, not first.
+const EVALUATED: [Variable; 4] = [
+    Variable::output(vr::EVALUATED_X, "evaluated_x").unit("m", "um").describe("journal_x at which force_x, force_y and the coefficients hold (connect with them to an integrator that continues the force by K and C)"),
+    Variable::output(vr::EVALUATED_X + 1, "evaluated_y").unit("m", "um").describe("journal_y at which the force and coefficients hold"),
+    Variable::output(vr::EVALUATED_X + 2, "evaluated_vx").unit("m/s", "mm/s").describe("journal_vx at which the force and coefficients hold"),
+    Variable::output(vr::EVALUATED_X + 3, "evaluated_vy").unit("m/s", "mm/s").describe("journal_vy at which the force and coefficients hold"),
+];
+
+static VARIABLES: [Variable; 49] = concat::<45, 4, 49>(concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X)), EVALUATED);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearing",
     model_name: "JournalBearing",
     description: "Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out",
-    version: "0.2.0",
+    version: "0.3.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -64,6 +77,14 @@ fn kinematics(values: &Values) -> JournalKinematics {
     }
 }
 
+/// The film's ports and the journal motion they were evaluated at.
+fn write_outputs(values: &mut Values, s: &BearingState, k: &JournalKinematics) {
+    write_ports(values, vr::FORCE_X, s);
+    for (i, x) in [k.x, k.y, k.vx, k.vy].into_iter().enumerate() {
+        values.set_real(vr::EVALUATED_X + i as u32, x);
+    }
+}
+
 impl Model for JournalBearing {
     fn info() -> &'static ModelInfo {
         &INFO
@@ -76,15 +97,17 @@ impl Model for JournalBearing {
     }
 
     fn evaluate(&mut self, values: &mut Values, _time: f64) -> Result<(), ModelError> {
-        let s = self.film.evaluate(&kinematics(values))?;
-        write_ports(values, vr::FORCE_X, &s);
+        let k = kinematics(values);
+        let s = self.film.evaluate(&k)?;
+        write_outputs(values, &s, &k);
         Ok(())
     }
 
     /// The inputs are held over the step; only the mass-conserving film has a history to carry.
     fn do_step(&mut self, values: &mut Values, _time: f64, step: f64) -> Result<(), ModelError> {
-        let s = self.film.advance(&kinematics(values), step, self.max_film_step)?;
-        write_ports(values, vr::FORCE_X, &s);
+        let k = kinematics(values);
+        let s = self.film.advance(&k, step, self.max_film_step)?;
+        write_outputs(values, &s, &k);
         Ok(())
     }
 

@@ -23,6 +23,9 @@ pub mod vr {
     pub const JOURNAL_Y: u32 = FORCE_X + 19;
     pub const JOURNAL_VX: u32 = FORCE_X + 20;
     pub const JOURNAL_VY: u32 = FORCE_X + 21;
+    pub const LOAD_RATE_X: u32 = FORCE_X + 22;
+    pub const LOAD_RATE_Y: u32 = FORCE_X + 23;
+    pub const LOAD_TIME: u32 = FORCE_X + 24;
 }
 
 const INPUTS: [Variable; 4] = [
@@ -39,14 +42,25 @@ const JOURNAL: [Variable; 4] = [
     Variable::output(vr::JOURNAL_VY, "journal_vy").unit("m/s", "mm/s").describe("Journal centre velocity dy/dt"),
 ];
 
-static VARIABLES: [Variable; 51] =
-    concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL);
+/// The load's rate and the time at which load and rate hold: over a step the journal is loaded
+/// by W(t) = load + load_rate (t − load_time), so that a load handed on one communication step
+/// late, or held over the step, costs second order (0 rates: the load is held).
+const LOAD_RATE: [Variable; 3] = [
+    Variable::input(vr::LOAD_RATE_X, "load_rate_x", 0.0).si("N/s").describe("d(load_x)/dt at load_time; the load is continued by it over a step (0: held)"),
+    Variable::input(vr::LOAD_RATE_Y, "load_rate_y", 0.0).si("N/s").describe("d(load_y)/dt at load_time"),
+    Variable::input(vr::LOAD_TIME, "load_time", 0.0).si("s").describe("The time at which load and load rate hold (the sender's time: connect it with the rates)"),
+];
+
+static VARIABLES: [Variable; 54] = concat::<51, 3, 54>(
+    concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL),
+    LOAD_RATE,
+);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearingOrbit",
     model_name: "JournalBearingOrbit",
     description: "Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out",
-    version: "0.3.0",
+    version: "0.4.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -60,21 +74,24 @@ pub struct JournalBearingOrbit {
     journal: Journal,
 }
 
-fn drive(v: &Values) -> Drive {
-    Drive {
+/// The drive from `time` on: the load continued from load_time to time along its rate.
+fn drive(v: &Values, time: f64) -> Drive {
+    let at_load_time = Drive {
         load: [v.real(vr::LOAD_X), v.real(vr::LOAD_Y)],
+        load_rate: [v.real(vr::LOAD_RATE_X), v.real(vr::LOAD_RATE_Y)],
         journal_speed: v.real(vr::JOURNAL_SPEED),
         bush_speed: v.real(vr::BUSH_SPEED),
-    }
+    };
+    at_load_time.at(time - v.real(vr::LOAD_TIME))
 }
 
 impl JournalBearingOrbit {
     /// The film at the current state (for the mass-conserving film a trial step of max_step from
     /// its content); without mass the velocity is the one that carries the present load, so the
     /// outputs follow the inputs directly.
-    fn current(&mut self, v: &Values) -> Result<(Journal, BearingState), String> {
+    fn current(&mut self, v: &Values, time: f64) -> Result<(Journal, BearingState), String> {
         if self.orbit.mass == 0.0 {
-            let (balanced, s) = self.orbit.balancing_velocity(&mut self.film, &self.journal, &drive(v), self.orbit.max_step)?;
+            let (balanced, s) = self.orbit.balancing_velocity(&mut self.film, &self.journal, &drive(v, time), self.orbit.max_step)?;
             Ok((Journal { position: self.journal.position, velocity: balanced.velocity }, s))
         } else {
             let k = JournalKinematics {
@@ -109,8 +126,8 @@ impl Model for JournalBearingOrbit {
         Ok(JournalBearingOrbit { film, orbit, journal })
     }
 
-    fn evaluate(&mut self, v: &mut Values, _time: f64) -> Result<(), ModelError> {
-        let (journal, s) = self.current(v)?;
+    fn evaluate(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
+        let (journal, s) = self.current(v, time)?;
         write_ports(v, vr::FORCE_X, &s);
         let outputs = [
             (vr::JOURNAL_X, journal.position[0]),
@@ -127,7 +144,7 @@ impl Model for JournalBearingOrbit {
     fn do_step(&mut self, v: &mut Values, time: f64, step: f64) -> Result<(), ModelError> {
         // A film that cannot carry the load within the internal step is a step to retry smaller.
         self.orbit
-            .advance(&mut self.film, &mut self.journal, &drive(v), step)
+            .advance(&mut self.film, &mut self.journal, &drive(v, time), step)
             .map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
         self.evaluate(v, time + step)
     }

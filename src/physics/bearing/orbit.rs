@@ -63,12 +63,21 @@ const GAP_SHARE: f64 = 0.25;
 /// discards the step).
 const MAX_CUT_STEPS: usize = 100_000;
 
-/// Inputs held over a communication step.
+/// The inputs over a communication step: the speeds held, the load from its value at the start
+/// along its rate, W(τ) = load + load_rate τ (a held load when the rate is 0).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Drive {
     pub load: [f64; 2],
+    pub load_rate: [f64; 2],
     pub journal_speed: f64,
     pub bush_speed: f64,
+}
+
+impl Drive {
+    /// The drive τ later: the load moved on along its rate.
+    pub fn at(&self, tau: f64) -> Drive {
+        Drive { load: std::array::from_fn(|i| self.load[i] + self.load_rate[i] * tau), ..*self }
+    }
 }
 
 fn kinematics(j: &Journal, d: &Drive) -> JournalKinematics {
@@ -135,7 +144,7 @@ impl Orbit {
         ))
     }
 
-    /// Advances the journal over `dt` with the drive held, in internal steps of at most
+    /// Advances the journal over `dt` under the drive (its load along its rate), in internal steps of at most
     /// `max_step`, equal over dt. A mobility step may be cut shorter (`mobility_step`); the rest
     /// of dt is then divided afresh, and more than `MAX_CUT_STEPS` cut steps fail the call.
     pub fn advance(&self, film: &mut dyn Film, j: &mut Journal, d: &Drive, dt: f64) -> Result<BearingState, String> {
@@ -143,8 +152,9 @@ impl Orbit {
         let even = dt / n as f64;
         if self.mass > 0.0 {
             let mut last = None;
-            for _ in 0..n {
-                last = Some(self.implicit_step(film, j, d, even)?);
+            for step in 0..n {
+                let start = d.at(step as f64 * even);
+                last = Some(self.implicit_step(film, j, &start, even)?);
                 film.commit(&kinematics(j, d), even)?;
             }
             return Ok(last.expect("at least one step"));
@@ -153,7 +163,7 @@ impl Orbit {
         while last.is_none() || t < dt * (1.0 - 1e-12) {
             // Until a step is cut, the even steps of dt (as without the cut, to the bit).
             let h = if cuts == 0 { even } else { (dt - t) / crate::physics::substeps(dt - t, self.max_step) as f64 };
-            let (s, taken) = self.mobility_step(film, j, d, h)?;
+            let (s, taken) = self.mobility_step(film, j, &d.at(t), h)?;
             film.commit(&kinematics(j, d), taken)?;
             t += taken;
             if taken < h {
@@ -167,8 +177,9 @@ impl Orbit {
         Ok(last.expect("at least one step"))
     }
 
-    /// One classical Runge–Kutta step of ṙ = v(r), v(r) from the load balance (each stage's
-    /// Newton starts from the previous stage's velocity), of h or less (backward Euler of h for a
+    /// One classical Runge–Kutta step of ṙ = v(r), v(r) from the balance of the load at the
+    /// stage's time (each stage's Newton starts from the previous stage's velocity), of h or
+    /// less (backward Euler of h, at the load of its end, for a
     /// film with a history): at the start velocity the step crosses at most `GAP_SHARE` of the
     /// gap left to contact (at least 1 % of the clearance). A journal released from the centre
     /// under a firing load crosses a wide clearance in less than a step (88 µm in 81 µs on the E6
@@ -178,7 +189,7 @@ impl Orbit {
     fn mobility_step(&self, film: &mut dyn Film, j: &mut Journal, d: &Drive, h: f64) -> Result<(BearingState, f64), String> {
         if film.has_history() {
             // Backward Euler: the balance at the end of the step gives the step.
-            let (end, s) = self.balancing_velocity(film, j, d, h)?;
+            let (end, s) = self.balancing_velocity(film, j, &d.at(h), h)?;
             *j = end;
             return Ok((s, h));
         }
@@ -191,7 +202,7 @@ impl Orbit {
         let h = if speed * h > GAP_SHARE * gap { GAP_SHARE * gap / speed } else { h };
         let mut velocity_at = |film: &mut dyn Film, dr: [f64; 2], w: f64| -> Result<[f64; 2], String> {
             let at = Journal { position: [r0[0] + w * dr[0], r0[1] + w * dr[1]], velocity: guess };
-            let v = self.balancing_velocity(film, &at, d, h)?.0.velocity;
+            let v = self.balancing_velocity(film, &at, &d.at(w), h)?.0.velocity;
             guess = v;
             Ok(v)
         };
@@ -200,14 +211,16 @@ impl Orbit {
         let k4 = velocity_at(film, k3, h)?;
         let dr: [f64; 2] = std::array::from_fn(|i| (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0);
         let moved = Journal { position: [r0[0] + h * dr[0], r0[1] + h * dr[1]], velocity: k4 };
-        let (balanced, s) = self.balancing_velocity(film, &moved, d, h)?;
+        let (balanced, s) = self.balancing_velocity(film, &moved, &d.at(h), h)?;
         *j = balanced;
         Ok((s, h))
     }
 
     /// One backward-Euler step of m v̇ = F(r, v) + W, r' = v, by Newton on v_{n+1}:
-    /// m (v − v_n)/h − F(r_n + h v, v) − W = 0, Jacobian m/h + C + hK.
+    /// m (v − v_n)/h − F(r_n + h v, v) − W(h) = 0, Jacobian m/h + C + hK.
     fn implicit_step(&self, film: &mut dyn Film, j: &mut Journal, d: &Drive, h: f64) -> Result<BearingState, String> {
+        // Backward Euler: the load at the step's end.
+        let d = &d.at(h);
         let (r0, v0) = (j.position, j.velocity);
         let mut v = v0;
         let scale = (self.mass * self.clearance / (h * h)).max(d.load[0].hypot(d.load[1])).max(1e-12);
@@ -269,6 +282,37 @@ mod tests {
         (e, (PI * (1.0 - e * e).sqrt() / (4.0 * e)).atan())
     }
 
+    /// A load rising along a line, 2 kN to 6 kN and turning, over 1 ms at 1800 rpm, the orbit in
+    /// internal steps of 1 µs throughout: communication steps of 100 µs that give the load and its
+    /// rate at their start (`Drive::load_rate`) follow the orbit of 1 µs communication steps,
+    /// each holding the load its scheme takes, within 1e-6 of the clearance, for the mobility and
+    /// the mass-ful journal; the same steps with the load held at their start, as a plain master
+    /// hands it on, miss it by more than 1e-3 of the clearance (measured 4.3e-3).
+    #[test]
+    fn a_load_continued_along_its_rate_is_the_load_at_every_instant() {
+        let omega = 1800.0 * PI / 30.0;
+        let (load, rate) = ([-2000.0, 500.0], [-4e6, 1.5e6]);
+        let at = |t: f64| Drive { load: [load[0] + rate[0] * t, load[1] + rate[1] * t], journal_speed: omega, ..Drive::default() };
+        for mass in [0.0, 2.0] {
+            let orbit = Orbit { mass, clearance: C, max_step: 1e-6 };
+            let run = |dt: f64, drive: &dyn Fn(f64) -> Drive| {
+                let (mut film, mut j) = (bearing(), Journal { position: [-0.5 * C, 0.1 * C], velocity: [0.0; 2] });
+                for n in 0..(1e-3 / dt).round() as usize {
+                    orbit.advance(&mut film, &mut j, &drive(n as f64 * dt), dt).unwrap();
+                }
+                j.position
+            };
+            // Each fine step holds the load its scheme takes: RK4 the midpoint's, backward Euler the end's.
+            let fine = run(1e-6, &|t| at(t + if mass > 0.0 { 1e-6 } else { 0.5e-6 }));
+            let error = |r: [f64; 2]| (r[0] - fine[0]).hypot(r[1] - fine[1]) / C;
+            let along = error(run(1e-4, &|t| Drive { load_rate: rate, ..at(t) }));
+            let held = error(run(1e-4, &at));
+            println!("m = {mass}: along the rate {along:.2e}, held {held:.2e} of the clearance");
+            assert!(along < 1e-6, "m = {mass}: along the rate {along:e} of the clearance");
+            assert!(held > 1e-3, "m = {mass}: held {held:e} of the clearance");
+        }
+    }
+
     #[test]
     fn a_constant_load_settles_where_the_steady_bearing_carries_it() {
         // Load 2 kN downwards (−x) at 1800 rpm: the orbit ends at the steady ε and attitude
@@ -279,7 +323,7 @@ mod tests {
             let orbit = Orbit { mass, clearance: C, max_step: 2e-5 };
             let mut film = bearing();
             let mut j = Journal::default();
-            let d = Drive { load: [-2000.0, 0.0], journal_speed: omega, bush_speed: 0.0 };
+            let d = Drive { load: [-2000.0, 0.0], journal_speed: omega, ..Drive::default() };
             let mut s = BearingState::default();
             for _ in 0..400 {
                 s = orbit.advance(&mut film, &mut j, &d, 1e-3).unwrap();
@@ -299,7 +343,7 @@ mod tests {
     #[test]
     fn a_journal_released_across_a_wide_clearance_stays_inside_it() {
         let omega = 231.89;
-        let d = Drive { load: [-7594.9, 0.9], journal_speed: omega, bush_speed: 0.0 };
+        let d = Drive { load: [-7594.9, 0.9], journal_speed: omega, ..Drive::default() };
         for c in [88e-6, 22e-6] {
             let end = |max_step: f64| {
                 let orbit = Orbit { mass: 0.0, clearance: c, max_step };
@@ -326,7 +370,7 @@ mod tests {
         let mut samples = Vec::new();
         for n in 0..(time / dt).round() as usize {
             let a = load_speed * n as f64 * dt;
-            let d = Drive { load: [-load * a.cos(), -load * a.sin()], journal_speed: omega, bush_speed: 0.0 };
+            let d = Drive { load: [-load * a.cos(), -load * a.sin()], journal_speed: omega, ..Drive::default() };
             let s = orbit.advance(&mut film, &mut j, &d, dt).unwrap();
             assert!([s.force_x, s.force_y, s.friction_torque, s.power_loss].iter().all(|x| x.is_finite()));
             if n % 100 == 99 {

@@ -78,6 +78,11 @@ pub struct Feedback {
     /// and damping C_ij = −∂F_i/∂v_j, row-major (xx, xy, yx, yy). Zero: the force is held.
     pub bearing_stiffness: [[f64; 4]; 2],
     pub bearing_damping: [[f64; 4]; 2],
+    /// The journal motion at which the films gave `bearing_force` and its linearisation. None:
+    /// the motion the step starts from, right when the master exchanged the connected values to
+    /// a consistent point before the step; a plain master hands over forces evaluated at the
+    /// previous communication point, and the films report that point with them.
+    pub bearing_reference: Option<[JournalMotion; 2]>,
 }
 
 /// The most internal steps the films' time scales may ask of one `advance`; a caller that needs
@@ -85,7 +90,7 @@ pub struct Feedback {
 pub const MAX_FILM_STEPS: usize = 10_000;
 
 /// A main journal's position and velocity (main-bearing frame).
-type JournalMotion = ([f64; 2], [f64; 2]);
+pub type JournalMotion = ([f64; 2], [f64; 2]);
 
 /// What the floating rotor sees of the crank's rotation at an instant: the applied force (rod
 /// force on the pin plus the weight) and its moments about the centre of mass, and the crank's
@@ -154,6 +159,8 @@ pub struct CrankOutputs {
     pub crankpin_load: [f64; 2],
     /// The same in the con-rod frame (along the rod, across it).
     pub crankpin_load_rod: [f64; 2],
+    /// Its rate of change along the motion, the feedback held (`crankpin_load_rod_rate`).
+    pub crankpin_load_rod_rate: [f64; 2],
     /// Load the crankshaft puts on the main bearings (rod force and weight), main-bearing frame.
     pub main_bearing_load: [f64; 2],
     pub main_bearing1_load: [f64; 2],
@@ -364,8 +371,8 @@ impl CrankTrain {
         };
         let floating = self.crankshaft.floating;
         let rotor_steps = if floating { self.film_steps(f, h) } else { 0 };
-        // The films gave their forces (and linearisation) at the journal motion of the start.
-        let reference = self.journal_motion(s);
+        // Where the films gave their forces and linearisation: as reported, else the start.
+        let reference = f.bearing_reference.unwrap_or_else(|| self.journal_motion(s));
         for _ in 0..n {
             let (k1, d1) = self.rotation_rate(s, f);
             let (k2, d2) = self.rotation_rate(&add(s, &k1, h / 2.0), f);
@@ -423,6 +430,26 @@ impl CrankTrain {
         work
     }
 
+    /// The con-rod force on the crank pin in the con-rod frame (along the rod, across it).
+    fn crankpin_load_rod(&self, s: &CrankState, f: &Feedback) -> [f64; 2] {
+        let (k, _, _, _, loads) = self.instant(s, f);
+        let (along, across) = conrod_frame(k.rod_axis);
+        let pin = loads.rod_on_crankpin;
+        [pin[0] * along[0] + pin[1] * along[1], pin[0] * across[0] + pin[1] * across[1]]
+    }
+
+    /// d/dt of `crankpin_load_rod` along the motion with the feedback held: the central
+    /// difference over ±δ along the rotation's rate (δ = 1e-4 rad of crank rotation), whose
+    /// error is O(δ²). A load-driven big end continues the load by it over a step, so that a
+    /// master's held or one-step-old load costs second order, not first.
+    pub fn crankpin_load_rod_rate(&self, s: &CrankState, f: &Feedback) -> [f64; 2] {
+        let (rate, _) = self.rotation_rate(s, f);
+        let delta = 1e-4 / s.speed.abs().max(1.0);
+        let at = |w: f64| self.crankpin_load_rod(&CrankState { angle: s.angle + w * rate.angle, speed: s.speed + w * rate.speed, ..*s }, f);
+        let (ahead, behind) = (at(delta), at(-delta));
+        std::array::from_fn(|i| (ahead[i] - behind[i]) / (2.0 * delta))
+    }
+
     pub fn outputs(&self, s: &CrankState, f: &Feedback) -> CrankOutputs {
         let (k, p, gas, accel, loads) = self.instant(s, f);
         let w = s.speed;
@@ -464,6 +491,7 @@ impl CrankTrain {
             conrod_force: loads.conrod_force,
             crankpin_load: [dot(pin, radial), dot(pin, tangential)],
             crankpin_load_rod: [dot(pin, along), dot(pin, across)],
+            crankpin_load_rod_rate: self.crankpin_load_rod_rate(s, f),
             main_bearing_load: total,
             main_bearing1_load: first,
             main_bearing2_load: second,
@@ -664,6 +692,79 @@ mod tests {
             }
             let grown = held.rotor.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             assert!(!(grown < 100.0 * size), "the held force stayed stable ({grown:e}): the test is not stiff enough");
+        }
+    }
+
+    /// A plain master hands the crank train film forces evaluated one communication step
+    /// earlier, at the journal motion of the previous communication point. Continued from that
+    /// point (`bearing_reference`, what the films report) by K and C, the linear films of the test
+    /// above — whose linearisation holds everywhere — give over 4 ms in steps of 100 µs the
+    /// journal motion of 1 µs steps with the exact force at each, within 1e-6 of its size
+    /// (measured 1.7e-9): the delay is undone. Continued from the step's start instead, where
+    /// they do not hold, the same run misses it by more than 1 % (measured 18 %).
+    #[test]
+    fn forces_one_step_old_are_continued_from_where_the_films_gave_them() {
+        let k = [2e9, 3e8, -3e8, 1.5e9];
+        let c = [4e6, 5e5, 5e5, 3e6];
+        let film = |r: [f64; 2], v: [f64; 2]| [-k[0] * r[0] - k[1] * r[1] - c[0] * v[0] - c[1] * v[1], -k[2] * r[0] - k[3] * r[1] - c[2] * v[0] - c[3] * v[1]];
+        let feedback = |e: &CrankTrain, at: &CrankState| {
+            let (r, v) = (e.journal_points(&at.rotor), e.journal_points(&at.rotor_rate));
+            Feedback { bearing_force: [film(r[0], v[0]), film(r[1], v[1])], bearing_stiffness: [k; 2], bearing_damping: [c; 2], ..Default::default() }
+        };
+        let e = engine(SpeedMode::Prescribed, 30e5, true);
+        let mut start = e.initial_state(0.3, 188.5);
+        start.rotor = [5e-6, -3e-6, 1e-5, 0.0];
+        start.rotor_rate = [1e-3, 0.0, 0.0, -2e-3];
+        let time = 4e-3;
+        let mut fine = start;
+        for _ in 0..4000 {
+            let f = feedback(&e, &fine);
+            e.advance(&mut fine, &f, 1e-6);
+        }
+        let size = fine.rotor.iter().chain(&start.rotor).fold(0.0f64, |m, x| m.max(x.abs()));
+        // Each step from s with the forces of the previous communication point (the start's at first).
+        let lagged = |dt: f64, referenced: bool| {
+            let (mut s, mut previous) = (start, start);
+            for _ in 0..(time / dt).round() as usize {
+                let mut f = feedback(&e, &previous);
+                if referenced {
+                    f.bearing_reference = Some(e.journal_motion(&previous));
+                }
+                previous = s;
+                e.advance(&mut s, &f, dt);
+            }
+            (0..4).map(|i| (s.rotor[i] - fine.rotor[i]).abs() / size).fold(0.0, f64::max)
+        };
+        let referenced = lagged(1e-4, true);
+        println!("one step old, continued from where they hold: error {referenced:.2e} of the motion");
+        assert!(referenced < 1e-6, "error {referenced:e} of the motion");
+        let from_start = lagged(1e-4, false);
+        println!("continued from the step's start: error {from_start:.2e}");
+        assert!(!(from_start < 0.01), "continued from the step's start the lagged forces erred by only {from_start:e} of the motion");
+    }
+
+    /// The con-rod force's rate (`crankpin_load_rod_rate`) is the derivative of the load along
+    /// the motion: against the central difference of the load over ±0.5 µs of the integrated
+    /// motion, within 1e-5 of the rate's scale, at several crank angles through firing (speed
+    /// from the torques, feedback held).
+    #[test]
+    fn the_crank_pin_load_rate_is_the_load_s_derivative_along_the_motion() {
+        let e = engine(SpeedMode::Dynamic, 60e5, false);
+        let f = Feedback { piston_friction_force: 40.0, bearing_friction_torque: -2.0, ..Default::default() };
+        let h = 5e-7;
+        for angle in [-0.6, -0.1, 0.2, 0.5, 1.5, 3.0] {
+            let behind = e.initial_state(angle, 188.5);
+            let mut s = behind;
+            e.advance(&mut s, &f, h);
+            let mut ahead = s;
+            e.advance(&mut ahead, &f, h);
+            let (a, b) = (e.outputs(&ahead, &f).crankpin_load_rod, e.outputs(&behind, &f).crankpin_load_rod);
+            let rate = e.crankpin_load_rod_rate(&s, &f);
+            let scale = rate[0].hypot(rate[1]).max(1.0);
+            for i in 0..2 {
+                let difference = (a[i] - b[i]) / (2.0 * h);
+                assert!((rate[i] - difference).abs() < 1e-5 * scale, "at {angle} rad, component {i}: {:e} vs {difference:e}", rate[i]);
+            }
         }
     }
 
