@@ -81,6 +81,10 @@ CONFIGURATIONS = [
      from_drive(SKIRT_INPUTS), None, 10, 20),
     ("skirt_liner_vibration", "PistonSkirt", "ricardo_e6_piston_skirt.ssv", {"liner_mass": 0.8},
      from_drive(SKIRT_INPUTS), None, 10, 20),
+    # A tolerance at which the error control takes several steps per communication step, so that
+    # the next step size it carries in the state is used (at the set's tolerance these runs never use it).
+    ("skirt_error_controlled", "PistonSkirt", "ricardo_e6_piston_skirt.ssv", {"tolerance": 1e-11},
+     from_drive(SKIRT_INPUTS), None, 10, 20),
     ("skirt_compliant", "PistonSkirt", "ricardo_e6_piston_skirt.ssv", {"compliance": 1},
      from_drive(SKIRT_INPUTS), None, 10, 6),
     ("crank_floating_mains", "CrankTrain", "ricardo_e6.ssv", {"floating_mains": 1, "speed_mode": 1},
