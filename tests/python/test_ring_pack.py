@@ -59,8 +59,10 @@ def from_firing_tdc(deg):
 
 
 def test_research_diesel_rings_driven_by_crank_train(ring_pack_fmu, crank_run):
-    """The top ring's friction, asperity load and thinnest film within ±30 deg of firing TDC in
-    the second cycle (the dissertation's top-ring friction peak at firing TDC); films finite."""
+    """The top ring's friction, asperity load and thinnest film in the second cycle fall after
+    firing TDC while the cylinder pressure is within 10 % of its peak (the band from the crank's
+    own pressure; the dissertation's top-ring friction peak at firing TDC, driven by the gas
+    pressure behind the ring; fmu/ring_pack/tests/cycle.rs says why); films finite."""
     crank, step = crank_run
     values = read_ssv(SYSTEMS_DIR / "research_diesel_rings.ssv")
     rings, log = run_rings(ring_pack_fmu, crank, step, values)
@@ -71,8 +73,11 @@ def test_research_diesel_rings_driven_by_crank_train(ring_pack_fmu, crank_run):
     f1 = np.abs(np.asarray(rings["ring1_friction_force"])[second])
     a1 = np.asarray(rings["ring1_asperity_force"])[second]
     h1 = np.asarray(rings["ring1_min_film"])[second]
+    pressure = np.asarray(crank["cylinder_pressure"])[second]
+    band = np.array([from_firing_tdc(a) for a in angle[pressure >= 0.9 * pressure.max()]])
     for what, k in [("friction", np.argmax(f1)), ("asperity", np.argmax(a1)), ("film", np.argmin(h1))]:
-        assert abs(from_firing_tdc(angle[k])) <= 30.0, f"top-ring {what} extreme at {angle[k]:.1f} deg"
+        at = from_firing_tdc(angle[k])
+        assert 0.0 < at and band.min() <= at <= band.max(), f"top-ring {what} extreme at {at:.1f} deg, band {band.min():.1f} .. {band.max():.1f}"
     assert np.all(h1 > 0.05e-6)
     total = np.asarray(rings["friction_force"])[second]
     parts = sum(np.asarray(rings[f"ring{k}_friction_force"])[second] for k in (1, 2, 3))

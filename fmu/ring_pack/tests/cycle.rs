@@ -65,12 +65,15 @@ fn from_firing_tdc(deg: f64) -> f64 {
 }
 
 /// The acceptance run. Over the second of two cycles at 3500 rpm: the top ring's friction,
-/// asperity load and thinnest film all fall within ±30° of firing TDC, where the firing pressure
-/// behind the ring pushes it into the mixed regime; the film at the reversals is held by squeeze
-/// (finite, above 0.05 µm, carrying the load); the mean friction power is positive. The
-/// measured figures are printed (see the report) — the dissertation's top-ring friction peak
-/// at firing TDC is what is checked, not its magnitude, which depends on the assumed profile and
-/// roughness.
+/// asperity load and thinnest film all fall after firing TDC, while the cylinder pressure is
+/// within 10 % of its peak (the band is found from the drive: 70 bar at 8° after firing TDC in
+/// the set; the peaks measured at 9.2°, 7.0° and 7.0°). There the firing pressure behind the
+/// ring pushes it into the mixed regime at a sliding speed still low after the reversal; a
+/// peak driven by anything else (sliding speed, a lagged or misread pressure) falls outside the
+/// band. The film at the reversals is held by squeeze (finite, above 0.05 µm, carrying the
+/// load); the mean friction power is positive. The measured figures are printed — the
+/// dissertation's top-ring friction peak at firing TDC is what is checked, not its magnitude,
+/// which depends on the assumed profile and roughness.
 #[test]
 fn research_diesel_cycle_has_its_top_ring_friction_peak_at_firing_tdc() {
     let (angle, inputs, dt) = crank_drive(2);
@@ -94,9 +97,13 @@ fn research_diesel_cycle_has_its_top_ring_friction_peak_at_firing_tdc() {
         films.iter().cloned().fold(0.0, f64::max) * 1e6, mean_power,
         second.clone().map(|k| out[k].friction_force.abs()).fold(0.0, f64::max)
     );
+    let peak_pressure = second.clone().map(|k| inputs[k].cylinder_pressure).fold(0.0, f64::max);
+    let band: Vec<f64> = second.clone().filter(|&k| inputs[k].cylinder_pressure >= 0.9 * peak_pressure).map(|k| from_firing_tdc(angle[k])).collect();
+    let (from, to) = (band.iter().cloned().fold(f64::INFINITY, f64::min), band.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+    println!("cylinder pressure within 10 % of its peak {:.1} bar from {from:.1} to {to:.1} deg", peak_pressure * 1e-5);
     for (what, k) in [("friction", friction), ("asperity load", asperity), ("thinnest film", thinnest)] {
         let at = from_firing_tdc(angle[k]);
-        assert!(at.abs() <= 30.0, "the top ring's {what} peaks at {at:.1} deg from firing TDC");
+        assert!(at > 0.0 && (from..=to).contains(&at), "the top ring's {what} peaks at {at:.1} deg from firing TDC, outside {from:.1} .. {to:.1} deg");
     }
     assert!(mean_power > 0.0);
     // Reversals: where the piston velocity changes sign the film is finite and carries the load.
