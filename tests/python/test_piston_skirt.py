@@ -131,11 +131,19 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # at ≈ 1.5 kN (1.27 kN in the CrankTrain, whose 2 kg con-rod's inertia carries part); the
     # motored E6 (16.5 bar) gives ≈ 330 N (next test) — the paper's figure fits a far lighter
     # gas load.
+    # The film itself is checked against its own converged value: the secondary motion's step
+    # error is first order (28.39, 28.26, 28.19, 28.16 µm at 1, 0.5, 0.25, 0.125°), so from the
+    # runs at 0.5° and 0.25° Richardson's 2 f(0.25°) − f(0.5°) estimates it, and the film at the
+    # 0.5° of these tests must be within 1 % of that (measured 0.45 %).
     crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6")
     a = angle_deg(crank)
     near = cycle & (np.abs(a) < 30.0)
     film = skirt["min_film_thrust"][near].min()
     assert 5e-6 < film < 45e-6, film
+    fine_crank, fine_skirt, fine_cycle = engine_run(skirt_fmu, "ricardo_e6", step_deg=0.25)
+    fine = fine_skirt["min_film_thrust"][fine_cycle & (np.abs(angle_deg(fine_crank)) < 30.0)].min()
+    converged = 2.0 * fine - film
+    assert abs(film - converged) < 0.01 * converged, (film, fine, converged)
     values = engine_set("ricardo_e6")
     area = math.pi * values["bore"] ** 2 / 4.0
     fax = -(crank["cylinder_pressure"] - 101325.0) * area - values["piston_mass"] * (crank["piston_acceleration"] + 9.81)
