@@ -25,14 +25,23 @@ def study():
 
 
 def test_the_reference_is_converged(study):
-    """Halving the reference step (0.05°) changes the total friction power by under 2e-4
-    relative (measured 1.1e-5) and every conjunction's by under 2e-3 (measured 5.6e-5, the big
-    end), below the coupling errors the study resolves; the minimum films by under 1 % (measured
-    1.0e-4)."""
-    comments, _ = study
+    """The reference must be closer to the converged solution than the coupling errors it
+    measures. Halving its step (0.05°) changes the total friction power and every conjunction's
+    by under a tenth of the smallest such error the study reports (the bounds of the first
+    version, 1e-4 and 2e-4, held; measured 1.1e-5 against 3.5e-5 and 5.6e-5, the big end, against
+    1.5e-4), so they move the study's figures by under 10 %. The minimum films: by under a quarter
+    of the smallest film error (measured 1.0e-4 against 1.1e-4): the reference's skirt resolves
+    its film only so far at 0.05° (its secondary motion's step error is first order), so the
+    study's film errors at 0.5° carry up to a quarter of uncertainty, and the film bounds below
+    are set with that margin."""
+    comments, table = study
     m = re.search(r"total power by ([\d.e+-]+), a conjunction's by ([\d.e+-]+), a minimum film by ([\d.e+-]+)", comments[0])
     assert m, comments
-    assert float(m.group(1)) < 2e-4 and float(m.group(2)) < 2e-3 and float(m.group(3)) < 1e-2
+    smallest = {key: min(float(r[key]) for r in table) for key in ("total_power_error", "conjunction_power_error", "film_error")}
+    total, conjunction, film = (float(m.group(k)) for k in (1, 2, 3))
+    assert total < 0.1 * smallest["total_power_error"], (total, smallest)
+    assert conjunction < 0.1 * smallest["conjunction_power_error"], (conjunction, smallest)
+    assert film < 0.25 * smallest["film_error"], (film, smallest)
 
 
 def test_cosimulation_converges_to_the_reference_at_first_order(study):
@@ -51,7 +60,9 @@ def test_cosimulation_converges_to_the_reference_at_first_order(study):
 def test_the_default_settings_keep_the_error_under_one_percent(study):
     """The bundled settings (Gauss–Seidel, 2 deg, the skirt one step per macro step): total
     friction power within 1 % of the reference (the acceptance; measured 1.5e-3), every
-    conjunction within 1 % (4.7e-3, the rings); minimum films within 2 % (2.9e-3)."""
+    conjunction within 1 % (4.7e-3, the rings); minimum films within 1 % (2.9e-3; the bound was
+    2 % while the default ran at 1° with a coarser skirt reference, which resolved its film only
+    to 2.9e-3)."""
     _, table = study
     ssd = (REPO / "fmu" / "systems" / "ricardo_e6.ssd").read_text()
     master = re.search(r'<tribodyn:Master algorithm="([\w-]+)" step="([\d.e+-]+)"', ssd)
@@ -61,4 +72,4 @@ def test_the_default_settings_keep_the_error_under_one_percent(study):
     [row] = [r for r in table if r["algorithm"] == "gauss-seidel" and float(r["step_deg"]) == 2.0]
     assert float(row["total_power_error"]) < 0.01
     assert float(row["conjunction_power_error"]) < 0.01
-    assert float(row["film_error"]) < 0.02
+    assert float(row["film_error"]) < 0.01
