@@ -246,6 +246,20 @@ mod tests {
         let uri = build("C:\\Users\\me\\model fmu\\resources", PathStyle::Windows);
         assert_eq!(uri, "file:///C:/Users/me/model%20fmu/resources");
         assert_eq!(parse(&uri, PathStyle::Windows).as_deref(), Ok("C:\\Users\\me\\model fmu\\resources"));
+        // Only a drive letter's colon stays; any other colon, and whatever stands where a drive
+        // colon would, is encoded like every reserved byte.
+        assert_eq!(build("/x y/a:b", PathStyle::Unix), "file:///x%20y/a%3Ab");
+        assert_eq!(build("/x:y", PathStyle::Unix), "file:///x:y");
+    }
+
+    /// file_uri is the importer's URI of a path on this system (what the master passes).
+    #[test]
+    fn file_uri_of_a_native_path() {
+        let path = if cfg!(windows) { "C:\\tmp\\a b\\é" } else { "/tmp/a b/é" };
+        let uri = file_uri(std::path::Path::new(path));
+        let expected = if cfg!(windows) { "file:///C:/tmp/a%20b/%C3%A9" } else { "file:///tmp/a%20b/%C3%A9" };
+        assert_eq!(uri, expected);
+        assert_eq!(resource_path(&uri), Ok(std::path::PathBuf::from(path)));
     }
 
     use super::PathStyle::{Unix, Windows};
