@@ -369,10 +369,13 @@ mod tests {
 
     /// The internal steps converge at second order: from the initial films (the first step
     /// implicit Euler, then BDF2), each film moving to its balance over the step, the end films'
-    /// error against 2048 steps falls by about 4 per halving (measured 3.3–4.4 from 8 to 32
-    /// steps; below about 1e−5 the discrete cavitation set puts a floor under it). Two operating
-    /// points: a fast hydrodynamic stroke under firing pressure, and a slow one near a reversal
-    /// where squeeze carries the load. Implicit Euler, the scheme before BDF2, gives about 2.
+    /// error against 2048 steps falls by about 4 per halving (below about 1e−5 the discrete
+    /// cavitation set puts a floor under it). Two operating points: a fast hydrodynamic stroke
+    /// under firing pressure, and a slow one near a reversal where squeeze carries the load.
+    /// The check decides the order: log₂ of each ratio must round to 2 (ratio between 2^1.5
+    /// and 2^2.5), i.e. lie nearer the BDF2's 4 than implicit Euler's 2 (the scheme before
+    /// BDF2, which this must fail) or a third-order 8; the earlier band 3–5 had no reason beyond
+    /// the ratios it was set beside. Measured 4.27, 3.49 and 4.43, 3.96 (8, 16, 32 steps).
     #[test]
     fn the_ring_films_converge_at_second_order_in_the_internal_step() {
         for (drive, span) in [(inputs(12.0, 40e5), 2e-4), (inputs(-0.3, 20e5), 1e-3)] {
@@ -388,8 +391,8 @@ mod tests {
             let text: Vec<String> = errors.iter().map(|e| format!("{e:.3e}")).collect();
             println!("{drive:?}: films moved by {moved:.3e}, errors {text:?}");
             for w in errors.windows(2) {
-                let ratio = w[0] / w[1];
-                assert!(ratio > 3.0 && ratio < 5.0, "error ratio per halving {ratio:.2} (errors {text:?})");
+                let order = (w[0] / w[1]).log2();
+                assert!((order - 2.0).abs() < 0.5, "observed order {order:.2} per halving, not 2 (errors {text:?})");
             }
         }
     }

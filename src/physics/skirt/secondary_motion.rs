@@ -1112,8 +1112,9 @@ pub(crate) mod tests {
     /// Over 20 ms of squeeze (samples every 0.1 ms) at this tolerance: the largest
     /// impulse–momentum residual m v − S t + C₀(1/h² − 1/h₀²) expressed as the film error that
     /// would explain it, δh = residual·h³/(2C₀), over the accepted steps × tolerance; the
-    /// smallest film reached; the relative difference to the massless closed form at the end.
-    fn squeeze_residual(tolerance: f64) -> (f64, f64, f64) {
+    /// smallest film reached; the relative difference to the massless closed form at the end,
+    /// and what the physics and the error control allow it (see the test).
+    fn squeeze_residual(tolerance: f64) -> (f64, f64, f64, f64) {
         let pis = symmetric();
         let p = primary(40e5, 0.15, 0.0);
         let m = motion(pis, tolerance, 1e-5);
@@ -1125,11 +1126,14 @@ pub(crate) mod tests {
         let mass = pis.piston_mass + pis.pin_mass;
         let h0 = clearance;
         let (mut t, mut worst, mut min_film, mut steps) = (0.0, 0.0f64, f64::INFINITY, 0);
+        let mut history = Vec::new(); // (steps accepted, film at their end) per sample
         for _ in 0..200 {
-            steps += m.advance(&mut film, &mut s, &p, 1e-4).unwrap().1.accepted;
+            let accepted = m.advance(&mut film, &mut s, &p, 1e-4).unwrap().1.accepted;
+            steps += accepted;
             t += 1e-4;
             let h = clearance - s.position[0];
             assert!(h > 0.0);
+            history.push((accepted, h));
             min_film = min_film.min(h);
             let balance = mass * s.velocity[0] - side * t + c0 * (1.0 / (h * h) - 1.0 / (h0 * h0));
             worst = worst.max((balance * h.powi(3) / (2.0 * c0)).abs() / (steps as f64 * tolerance));
@@ -1138,7 +1142,14 @@ pub(crate) mod tests {
         // 1/h² = 1/h₀² + S t/C₀ (both pads).
         let h = clearance - s.position[0];
         let h_quasi = 1.0 / (1.0 / (h0 * h0) + side * t / c0).sqrt();
-        (worst, min_film, (h - h_quasi).abs() / h)
+        // The closed form leaves out the momentum m v: δ(1/h²) = −m v/C₀, δh/h = m v h²/(2C₀).
+        let inertia = mass * s.velocity[0] * h * h / (2.0 * c0);
+        // A film error ε made at film h_k is an impulse error 2C₀ε/h_k³, which the neutral slow
+        // mode (1/h² grows at S/C₀ whatever it is) carries to the end as ε (h/h_k)³: the local
+        // errors of the steps, each within the tolerance, add up to at most Σ tol (h/h_k)³ (h_k
+        // taken at the end of each sample, the smaller film, so the sum is an upper bound).
+        let carried: f64 = history.iter().map(|&(n, hk)| n as f64 * tolerance * (h / hk).powi(3)).sum();
+        (worst, min_film, (h - h_quasi).abs() / h, inertia.abs() + carried / h)
     }
 
     #[test]
@@ -1150,13 +1161,17 @@ pub(crate) mod tests {
         // 10 µs steps) with every film positive. The residual is the integration error; read
         // as a film error it stays within the sum of the local tolerances of the steps taken
         // (the squeeze film's slow mode is neutral, so local errors add up), at two tolerances
-        // (measured 0.12 and 0.11 of that sum; smallest film 0.32 µm). After 20 ms the massless
-        // closed form holds to 1e-3 in h (measured 9.4e-4 and 4.4e-4: the inertia's share).
+        // (measured 0.048 and 0.049 of that sum; smallest film 0.32 µm). After 20 ms the massless
+        // closed form holds in h to within the momentum it leaves out, m v h²/(2C₀) (2.1e-8
+        // here), plus the local errors the run was allowed, carried to the end by the slow mode
+        // (each shrinks as h³: 0.25 and 2.5e-3 of h at the two tolerances; measured 5.0e-6 and
+        // 1.7e-6, the steps being held to max_step, well inside their error tolerance).
         for tol in [1e-10, 1e-12] {
-            let (worst, min_film, quasi) = squeeze_residual(tol);
+            let (worst, min_film, quasi, allowed) = squeeze_residual(tol);
+            println!("tol {tol:e}: residual {worst:.3} × Σ tolerances, film {min_film:.3e} m, closed form {quasi:.2e} (allowed {allowed:.2e})");
             assert!(worst < 1.0, "tol {tol}: residual {worst} × Σ tolerances");
             assert!(min_film < 0.5e-6, "film reached {min_film:e} m");
-            assert!(quasi < 1e-3, "{quasi}");
+            assert!(quasi < allowed, "tol {tol}: the massless closed form is off by {quasi:e} of h, more than the {allowed:e} inertia and error control allow");
         }
     }
 
