@@ -42,6 +42,21 @@ fn the_gasoline_engines_stiffest_compliant_film_converges() {
     let l = f.loads(&position, &operating).unwrap();
     eprintln!("stiff compliant film: {} film solves, thrust film {:.3e} m, force {:.1} N, peak pressure {:.3e} Pa", f.last_iterations, l.min_film_thrust, l.force, l.max_pressure);
     assert!(l.min_film_thrust > 0.0 && l.min_film_thrust < 2e-6, "{l:?}");
+    // The wall's equation holds at the solution: δ = C (p + p_a) on both panels to the film's
+    // tolerance in σ (film::build's tolerance and roughness). Here a Newton step that stopped
+    // short (the residual falls only slowly where the film's stiffness times the compliance is
+    // ~1000) would leave the deflection of an earlier load.
+    let (tolerance, roughness) = (f.parameters().tolerance, f.parameters().roughness);
+    let residual = f.compliance_residual().expect("a compliant film");
+    eprintln!("|C(p + p_a) - δ| = {residual:.2e} m, bound {:.2e} m", tolerance * roughness);
+    assert!(residual < tolerance * roughness, "|C(p + p_a) - δ| = {residual:e} m");
+    // The deflection carries the load: the rigid skirt at the same position and inputs has a
+    // thinner thrust film and a larger force (the film the wall opens).
+    let mut rigid = v.clone();
+    rigid.integers[film::ivr::COMPLIANCE as usize] = 0;
+    let r = film::build(&rigid, &Context { resources: None }, &shared_geometry(&rigid)).unwrap().loads(&position, &operating).unwrap();
+    eprintln!("rigid at the same state: thrust film {:.3e} m, force {:.1} N", r.min_film_thrust, r.force);
+    assert!(r.min_film_thrust < l.min_film_thrust && r.force.abs() > l.force.abs(), "rigid {r:?}");
     let again = f.loads(&position, &operating).unwrap();
     assert_eq!(f.last_iterations, 2);
     assert_eq!(again, l);

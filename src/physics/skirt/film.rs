@@ -927,6 +927,22 @@ impl SkirtFilm {
         self.compliance_full.as_deref()
     }
 
+    /// The largest |C (p + p_a) − δ| over both panels of the last solution (m): how far the
+    /// kept deflection is from the wall's answer to the film and asperity pressure it carries
+    /// (δ_el = C (p + p_a) of the module header); the iteration stops below
+    /// tolerance × σ. None for a rigid skirt.
+    pub fn compliance_residual(&self) -> Option<f64> {
+        let c = self.compliance.as_ref()?;
+        let mut worst = 0.0f64;
+        for pan in &self.panels {
+            let load: Vec<f64> = pan.p.iter().zip(&pan.asperity).map(|(p, a)| p + a).collect();
+            let mut d = vec![0.0; load.len()];
+            c.apply(&load, &mut d);
+            worst = d.iter().zip(&pan.deflection).fold(worst, |w, (a, b)| w.max((a - b).abs()));
+        }
+        Some(worst)
+    }
+
     /// Film pressure (Pa), gap (m), asperity pressure (Pa) and fluid fraction per node of the
     /// last solution, of the thrust (`thrust` = true) or anti-thrust panel, on the solved half
     /// panel: node index i_axial · (n_circumferential + 1)/2 + j, i_axial from the skirt bottom,
@@ -1963,16 +1979,11 @@ mod tests {
         }
     }
 
-    /// The thrust panel's deflection is C (p + p_a) of its solution to the film's tolerance.
+    /// Both panels' deflections are C (p + p_a) of their solutions to the film's tolerance.
     fn assert_deflection_is_compliance_times_load(f: &SkirtFilm) {
         let par = f.parameters();
-        let pan = &f.panels[0];
-        let load: Vec<f64> = pan.p.iter().zip(&pan.asperity).map(|(p, a)| p + a).collect();
-        let mut d = vec![0.0; load.len()];
-        f.compliance.as_ref().expect("a compliant film").apply(&load, &mut d);
-        for (a, b) in d.iter().zip(&pan.deflection) {
-            assert!((a - b).abs() < par.tolerance * par.roughness, "{a} vs {b}");
-        }
+        let residual = f.compliance_residual().expect("a compliant film");
+        assert!(residual < par.tolerance * par.roughness, "|C(p + p_a) - δ| = {residual:e} m");
     }
 
     // 7b. A failed call leaves the film where it started: a compliant skirt cut short (one Newton
