@@ -538,10 +538,14 @@ pub fn check_no_leaks(lib: &Library, d: &Drive, prefix: &str) {
         *g = after as i64 - before as i64;
         before = after;
     }
-    // Noise allowance 8 kB per window: half the 16 000 bytes of the smallest leak (one 16-byte
-    // block per cycle). A model cycling large buffers (the skirt film: ~100 kB per cycle) moves
-    // glibc's free lists by 4–8 kB a window without leaking.
-    assert!(growth.iter().any(|&g| g <= 8192), "the heap grew by {growth:?} bytes in three windows of 1000 cycles");
+    // A leak of L bytes a cycle grows every window by 1000 L, so the cleanest window bounds it:
+    // growth ≤ 8 kB there means L < 8.2 B, less than the smallest block malloc hands out (glibc's
+    // 32-byte chunk for any request up to 24 bytes). The noise needs the allowance: a model
+    // cycling large buffers (the skirt film: ~100 kB per cycle) moves glibc's free lists by
+    // 4–8 kB in a window without leaking. Checked by leaking one 16-byte block per
+    // instantiate: growth [32000, 32000, 32000] fails it.
+    let cleanest = *growth.iter().min().expect("three windows");
+    assert!(cleanest <= 8192, "the heap grew in every window of 1000 cycles (by {growth:?} bytes): at least {} bytes a cycle", cleanest / 1000);
 }
 
 /// Two instances stepped on two threads give exactly what one gives alone.
