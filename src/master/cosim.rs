@@ -594,17 +594,25 @@ impl<'a> Master<'a> {
     /// agree, so outputs that depend directly on inputs are consistent (a fixed point solves the
     /// algebraic loops between them). Returns the source values, one per link.
     fn exchange(&mut self) -> Result<Vec<f64>, String> {
-        let mut values: Vec<f64> = (0..self.links.len()).map(|k| self.read(k)).collect::<Result<_, _>>()?;
+        self.exchange_with(&vec![None; self.links.len()])
+    }
+
+    /// The exchange with the links in `fixed` (Some source value) held at that value: a
+    /// multi-rate source still ahead of the communication point gives the polynomial through its
+    /// own communication points (`ahead_values`), not its output at its window's end.
+    fn exchange_with(&mut self, fixed: &[Option<f64>]) -> Result<Vec<f64>, String> {
+        let read_or_fixed = |m: &mut Self, k: usize| fixed[k].map_or_else(|| m.read(k), Ok);
+        let mut values: Vec<f64> = (0..self.links.len()).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
         for iteration in 0..50 {
             if iteration == 8 && self.newton_possible() {
                 // Not settled by substitution (a stiff loop does not contract): Newton with the
                 // FMUs' directional derivatives.
-                return self.exchange_newton();
+                return self.exchange_newton(fixed);
             }
             for (k, &v) in values.iter().enumerate() {
                 self.write(k, v)?;
             }
-            let next: Vec<f64> = (0..self.links.len()).map(|k| self.read(k)).collect::<Result<_, _>>()?;
+            let next: Vec<f64> = (0..self.links.len()).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
             let settled = next.iter().zip(&values).all(|(a, b)| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()));
             values = next;
             if settled {
@@ -622,16 +630,17 @@ impl<'a> Master<'a> {
     /// r(u) = u − (f y(u) + o) = 0, with ∂r/∂u = I − diag(f) ∂y/∂u and ∂y_k/∂u_j from
     /// fmi2GetDirectionalDerivative of the FMU whose output connection k reads and whose input
     /// connection j drives (the interface Jacobian). Returns the source values, one per link.
-    fn exchange_newton(&mut self) -> Result<Vec<f64>, String> {
+    fn exchange_newton(&mut self, fixed: &[Option<f64>]) -> Result<Vec<f64>, String> {
         let n = self.links.len();
-        let mut u: Vec<f64> = (0..n).map(|k| self.read(k).map(|y| self.links[k].factor * y + self.links[k].offset)).collect::<Result<_, _>>()?;
+        let read_or_fixed = |m: &mut Self, k: usize| fixed[k].map_or_else(|| m.read(k), Ok);
+        let mut u: Vec<f64> = (0..n).map(|k| read_or_fixed(self, k).map(|y| self.links[k].factor * y + self.links[k].offset)).collect::<Result<_, _>>()?;
         for _ in 0..50 {
             for (k, &x) in u.iter().enumerate() {
                 let l = &self.links[k];
                 let (to, vr) = (l.to, l.to_vr);
                 self.slaves[to].set_real(&[vr], &[x])?;
             }
-            let y: Vec<f64> = (0..n).map(|k| self.read(k)).collect::<Result<_, _>>()?;
+            let y: Vec<f64> = (0..n).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
             let r: Vec<f64> = (0..n).map(|k| u[k] - (self.links[k].factor * y[k] + self.links[k].offset)).collect();
             let scale = u.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
             if r.iter().all(|x| x.abs() <= 1e-12 * scale) {
@@ -640,7 +649,8 @@ impl<'a> Master<'a> {
             let mut jacobian = nalgebra::DMatrix::<f64>::identity(n, n);
             for j in 0..n {
                 let (slave, input) = (self.links[j].to, self.links[j].to_vr);
-                let readers: Vec<usize> = (0..n).filter(|&k| self.links[k].from == slave).collect();
+                // A held link's residual u_k − (f y_k + o) has no dependence on the inputs.
+                let readers: Vec<usize> = (0..n).filter(|&k| self.links[k].from == slave && fixed[k].is_none()).collect();
                 if readers.is_empty() {
                     continue;
                 }
@@ -1105,7 +1115,8 @@ impl<'a> Master<'a> {
         }
         // The history grows by the sources whose step ends now, when every value is consistent.
         let ends = if self.settings.consistent_exchange {
-            tryf!(self.exchange())
+            let fixed = tryf!(self.ahead_values(t + h, h));
+            tryf!(self.exchange_with(&fixed))
         } else {
             tryf!((0..self.links.len()).map(|k| self.read(k)).collect::<Result<Vec<f64>, String>>())
         };
@@ -1116,6 +1127,27 @@ impl<'a> Master<'a> {
             }
         }
         Ok(Ok(()))
+    }
+
+    /// Multi-rate: for each link whose source has stepped past `now` (a slow component inside
+    /// its window), the source's value at `now` on the polynomial through its communication
+    /// points and its window's end, the order of the extrapolation (at least linear); None for
+    /// the others. A faster component's feedthrough outputs at `now` then see the slow one where
+    /// it is at `now`: its output at the window's end, a whole window ahead, made that
+    /// component's communication-point values first order in the step (issue 25).
+    fn ahead_values(&mut self, now: f64, h: f64) -> Result<Vec<Option<f64>>, String> {
+        let order = self.settings.extrapolation.max(1);
+        (0..self.links.len())
+            .map(|k| {
+                let end = self.window_end[self.links[k].from];
+                if end - now <= 1e-9 * h {
+                    return Ok(None);
+                }
+                let mut points = self.links[k].history.clone();
+                points.push((end, self.read(k)?));
+                Ok(Some(fit(&points[points.len().saturating_sub(order + 1)..], now)[0]))
+            })
+            .collect()
     }
 
     /// Whether slave i steps at this macro step (always, without multi-rate).

@@ -3,9 +3,11 @@ a tighter tolerance takes more, smaller steps and gives a smaller error against 
 solution exp(At)z0."""
 
 import csv
+import math
 import subprocess
 
 import numpy as np
+import pytest
 
 from conftest import REPO, TRIBODYN
 
@@ -61,17 +63,24 @@ def max_error(tmp_path, tag, *args, every=1):
     return max(max(abs(r[1] - exact(r[0])[0]), abs(r[2] - exact(r[0])[2])) for r in rows)
 
 
-def test_multi_rate_converges_like_the_slow_rate(tmp_path):
-    # a steps once every two macro steps (--rate a=2). Compared at a's own communication points
-    # (every second row), the error at H = 0.5 ms is that of a single-rate run at 1 ms within
-    # 20 %, and halving H divides it by about four (second order with linear extrapolation:
-    # measured 0.0265 → 0.0066 m).
+@pytest.mark.parametrize("slow", ["a", "b"])
+def test_multi_rate_converges_like_the_slow_rate(tmp_path, slow):
+    # One component steps once every two macro steps (--rate a=2 or b=2), compared at its own
+    # communication points (every second row). Each connection's held-input error is second order
+    # (linear extrapolation); in the multi-rate run the slow component's connections keep the
+    # error of the step 2H and the fast one's get that of H, so its error lies between the
+    # single-rate runs at H and at 2H, and halving H divides it by four (log2 of the ratio within
+    # 0.5 of 2, the order decided). Measured at H = 0.5 ms: 0.02655 (a slow), 0.02653 (b slow)
+    # between 0.00681 and 0.02724; ratios 4.00, 4.00. The stiff side b slow, when the exchange
+    # at a mid-window point read b's output from its window's end, gave 0.911 and order 1.09.
     args = ["--algorithm", "jacobi", "--extrapolation", "1"]
-    multi = max_error(tmp_path, "multi", *args, "--step", "5e-4", "--rate", "a=2", every=2)
-    single = max_error(tmp_path, "single", *args, "--step", "1e-3")
-    finer = max_error(tmp_path, "finer", *args, "--step", "2.5e-4", "--rate", "a=2", every=2)
-    assert abs(multi - single) < 0.2 * single
-    assert 3.0 < multi / finer < 5.0
+    rate = ["--rate", f"{slow}=2"]
+    multi = max_error(tmp_path, f"multi_{slow}", *args, "--step", "5e-4", *rate, every=2)
+    finer = max_error(tmp_path, f"finer_{slow}", *args, "--step", "2.5e-4", *rate, every=2)
+    single_slow = max_error(tmp_path, f"single_1ms_{slow}", *args, "--step", "1e-3")
+    single_fast = max_error(tmp_path, f"single_05ms_{slow}", *args, "--step", "5e-4")
+    assert single_fast < multi <= single_slow, (single_fast, multi, single_slow)
+    assert abs(math.log2(multi / finer) - 2.0) < 0.5, multi / finer
 
 
 def test_output_interval_samples_the_same_run(tmp_path):
