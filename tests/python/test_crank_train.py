@@ -25,7 +25,12 @@ OUTPUT_STEP_DEG = 0.1  # output interval of the cycle runs, in degrees of crank 
 
 # What each set's fuel energy and combustion start were fitted to (the .ssv descriptions and
 # DESIGN.md): peak pressure (Pa) at a crank angle (deg after firing TDC), or for the E6 the mean
-# indicated torque (N·m) with the peak at a crank angle.
+# indicated torque (N·m) with the peak at a crank angle. Meeting a target checks that the FMU,
+# run from the set, reproduces what the calibration fitted: for the paper's targets that is the
+# paper's data, for the assumed ones (gasoline, Diesel) only the round trip set → FMU. Neither
+# checks the pressure model itself; its physics is checked without any target in
+# src/physics/crank/cylinder_pressure.rs (isentropic motored cycle, heat release recovering the
+# Wiebe law, wall-heat balance; docs/verification.md).
 PEAK_TARGETS = {
     "honda_crf450r_4250": (80e5, 23.0),   # paper
     "honda_crf450r_6250": (92e5, 15.0),   # paper
