@@ -2367,6 +2367,34 @@ mod tests {
         assert!(rel(k.max_pressure(), p1) > 1e-3);
     }
 
+    // 8a. The band LU (no pivoting) solves a diagonally dominant band exactly (1e-14) and
+    //     refuses a zero or non-finite pivot by name, where dividing by it would carry inf or
+    //     NaN into the pressure.
+    #[test]
+    fn band_lu_solves_and_refuses_a_singular_pivot() {
+        let mut m = Band::default();
+        m.reset(4, 1);
+        for (r, c, v) in [(0, 0, 4.0), (0, 1, 1.0), (1, 0, 1.0), (1, 1, 4.0), (1, 2, 1.0), (2, 1, 1.0), (2, 2, 4.0), (2, 3, 1.0), (3, 2, 1.0), (3, 3, 4.0)] {
+            m.add(r, c, v);
+        }
+        let exact = [1.0, -2.0, 3.0, 0.5];
+        let mut x = [4.0 * 1.0 - 2.0, 1.0 - 8.0 + 3.0, -2.0 + 12.0 + 0.5, 3.0 + 2.0];
+        m.factor().unwrap();
+        m.solve(&mut x);
+        for (a, b) in x.iter().zip(exact) {
+            assert!((a - b).abs() < 1e-14, "{x:?}");
+        }
+        for bad in [0.0, f64::NAN, f64::INFINITY] {
+            let mut m = Band::default();
+            m.reset(3, 1);
+            for (r, c, v) in [(0, 0, 2.0), (1, 1, bad), (2, 2, 2.0)] {
+                m.add(r, c, v);
+            }
+            let e = m.factor().unwrap_err();
+            assert!(e.contains("singular") && e.contains("unknown 1 of 3"), "{bad}: {e}");
+        }
+    }
+
     // 8. Readable errors for bad input.
     #[test]
     fn validation() {
@@ -2381,6 +2409,15 @@ mod tests {
         };
         let e = Reynolds::new(Grid { nz: 1, ..g }, MU).unwrap_err();
         assert!(e.contains("nz"), "{e}");
+        // The interval counts' limits are inclusive, each side (validate alone: a 1e5-interval
+        // grid is not built).
+        assert!(Grid { nx: 100_000, ..g }.validate().is_ok() && Grid { nz: 100_000, ..g }.validate().is_ok());
+        assert!(Grid { nx: 100_001, ..g }.validate().unwrap_err().contains("nx"));
+        assert!(Grid { nz: 100_001, ..g }.validate().unwrap_err().contains("nz"));
+        let open = Grid { x_boundary: XBoundary::Open { lower: Boundary::AMBIENT, upper: Boundary::AMBIENT }, ..g };
+        assert!(Grid { nx: 2, ..open }.validate().is_ok() && Grid { nx: 3, ..g }.validate().is_ok());
+        assert!(Grid { nx: 1, ..open }.validate().unwrap_err().contains("[2,"));
+        assert!(Grid { nx: 2, ..g }.validate().unwrap_err().contains("[3,"));
         let e = Reynolds::new(Grid { lx: f64::NAN, ..g }, MU).unwrap_err();
         assert!(e.contains("lx") && e.contains("NaN"), "{e}");
         let e = Reynolds::new(g, -1.0).unwrap_err();
