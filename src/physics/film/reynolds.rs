@@ -2281,6 +2281,35 @@ mod tests {
         }
     }
 
+    // 6c. The cascadic start: a cold solve of a journal film (ε = 0.8, sliding, fed at one
+    //     node) on a grid that halves takes its first active set from the film solved on every
+    //     other column, and then needs only a few active-set steps (the coarse set widened by
+    //     one layer: one step to drop the surplus, one to confirm), where the start from the
+    //     converging nodes grows the set by about one node layer a step.
+    #[test]
+    fn cascadic_start_takes_a_few_active_set_steps() {
+        let (r, c, eps) = (0.02, 20e-6, 0.8);
+        let film = |nx: usize| {
+            let mut k = strip(nx, 8, 2.0 * PI * r, 0.015, XBoundary::Periodic, Boundary::AMBIENT, Boundary::AMBIENT);
+            k.fix_pressure(0, 4, 2e4, 1.0).unwrap();
+            k.set_speed(5.0).unwrap();
+            k.set_film_fn(|x, _| c * (1.0 + eps * (x / r).cos()), |_, _| 0.0).unwrap();
+            k
+        };
+        let mut steps = vec![];
+        for nx in [96, 192] {
+            let with = film(nx).solve_reynolds().unwrap();
+            // One column more: the grid does not halve, and the solve starts from the
+            // converging nodes.
+            let without = film(nx + 1).solve_reynolds().unwrap();
+            eprintln!("nx = {nx}: cascadic {} steps, from the converging nodes {}", with.iterations, without.iterations);
+            // Measured: 2 and 5 at nx = 96, 3 and 9 at 192.
+            assert!(with.iterations <= 3 && without.iterations > with.iterations, "nx = {nx}: {with:?} vs {without:?}");
+            steps.push(without.iterations);
+        }
+        assert!(steps[1] > steps[0], "the start from the converging nodes grows with the grid: {steps:?}");
+    }
+
     /// The film of test 6: periodic, fed at one node, sliding at 5 m/s.
     fn transient_film() -> Reynolds {
         let mut k = strip(
