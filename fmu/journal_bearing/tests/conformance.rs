@@ -130,3 +130,33 @@ fn outputs_follow_inputs_and_any_step_size_is_one_step() {
     }
     assert_eq!(j.get(&outs).1, direct);
 }
+
+/// The FMU's outputs through its C API are the short bearing's closed forms (Ocvirk, half-Sommerfeld
+/// film) at the default parameters: load µ U L³ ε √(π²(1 − ε²) + 16ε²) / (4 c² (1 − ε²)²) with
+/// U = ω R, attitude atan(π √(1 − ε²) / 4ε), the eccentricity and the thinnest film c (1 − ε),
+/// to 1e-10, at two eccentricities and two directions of the line of centres: the FMU is a table
+/// and a call, and this is the call seen from outside.
+#[test]
+fn outputs_are_the_short_bearings_closed_form() {
+    let _serial = tribodyn::master::conformance::serial();
+    let lib = library();
+    let (radius, length, viscosity, omega) = (0.025, 0.02f64, 0.01, 190.0);
+    let i = Instance::initialized(lib, "closed_form");
+    let names = ["force_x", "force_y", "eccentricity_ratio", "attitude_angle", "min_film_thickness"];
+    let unknowns: Vec<u32> = names.iter().map(|n| lib.vr(n)).collect();
+    for eps in [0.3, 0.7] {
+        let s2 = 1.0 - eps * eps;
+        let load = viscosity * omega * radius * length.powi(3) * eps * (std::f64::consts::PI.powi(2) * s2 + 16.0 * eps * eps).sqrt() / (4.0 * C * C * s2 * s2);
+        let attitude = (std::f64::consts::PI * s2.sqrt() / (4.0 * eps)).atan();
+        for psi in [0.0, 2.0f64] {
+            let at = [eps * C * psi.cos(), eps * C * psi.sin(), 0.0, 0.0, omega, 0.0];
+            assert_eq!(i.set(&inputs(lib), &at), OK);
+            let (s, v) = i.get(&unknowns);
+            assert_eq!(s, OK, "{:?}", i.log());
+            let rel = |a: f64, b: f64| ((a - b) / b).abs();
+            assert!(rel(v[0].hypot(v[1]), load) < 1e-10, "ε {eps}, ψ {psi}: |F| = {} vs {load}", v[0].hypot(v[1]));
+            assert!(rel(v[2], eps) < 1e-10 && rel(v[3], attitude) < 1e-10, "ε {eps}, ψ {psi}: {v:?}");
+            assert!(rel(v[4], C * (1.0 - eps)) < 1e-10, "ε {eps}, ψ {psi}: h_min {}", v[4]);
+        }
+    }
+}
