@@ -1305,4 +1305,49 @@ mod tests {
         system.settings.insert("step".into(), "-1".into());
         assert!(Settings::for_system(&system).unwrap_err().contains("macro step must be positive"));
     }
+
+    /// Every key of the annotation reaches its setting (each value differs from the default),
+    /// and every check of `validate` refuses the value just past its limit by name.
+    #[test]
+    fn every_setting_is_read_and_every_limit_refused() {
+        let with = |pairs: &[(&str, &str)]| {
+            let mut system = System::default();
+            for (k, v) in pairs {
+                system.settings.insert(k.to_string(), v.to_string());
+            }
+            Settings::for_system(&system)
+        };
+        let s = with(&[
+            ("tolerance", "1e-6"), ("max_iterations", "7"), ("relaxation", "0.5"), ("parallel", "true"),
+            ("exchange", "none"), ("step_tolerance", "1e-4"), ("min_step", "1e-7"), ("max_step", "0.01"),
+            ("output_interval", "0.1"), ("unknown_key", "ignored"),
+        ])
+        .unwrap();
+        assert_eq!((s.tolerance, s.max_iterations, s.relaxation, s.parallel), (1e-6, 7, 0.5, true));
+        assert_eq!((s.consistent_exchange, s.step_tolerance, s.min_step, s.max_step, s.output_interval), (false, Some(1e-4), 1e-7, 0.01, Some(0.1)));
+        assert!(with(&[("parallel", "1")]).unwrap().parallel && !with(&[("parallel", "no")]).unwrap().parallel);
+        assert!(with(&[("exchange", "consistent")]).unwrap().consistent_exchange);
+        assert!(with(&[("exchange", "sometimes")]).unwrap_err().contains("not consistent or none"));
+        assert!(with(&[("tolerance", "tight")]).unwrap_err().contains("tolerance = 'tight' is not a number"));
+        // Multi-rate: 2 is read and allowed with Gauss–Seidel at a fixed step; 1 everywhere is
+        // not multi-rate; 0 is refused; a rolling-back coupling or a variable step refuses it.
+        let s = with(&[("rate.skirt", "2")]).unwrap();
+        assert_eq!(s.rates.get("skirt"), Some(&2));
+        assert!(s.multirate() && !with(&[("rate.skirt", "1")]).unwrap().multirate());
+        assert!(with(&[("rate.skirt", "0")]).unwrap_err().contains("the rate of 'skirt' is 0"));
+        for extra in [("algorithm", "newton"), ("step_tolerance", "1e-6")] {
+            assert!(with(&[("rate.skirt", "2"), extra]).unwrap_err().contains("fixed macro step"), "{extra:?}");
+            assert!(with(&[("rate.skirt", "1"), extra]).is_ok(), "{extra:?}");
+        }
+        // The limits: extrapolation 2 and relaxation 1 are in, 3 and 0 and 1.5 out; a NaN or an
+        // infinite step out.
+        assert!(with(&[("extrapolation", "2"), ("relaxation", "1")]).is_ok());
+        assert!(with(&[("extrapolation", "3")]).unwrap_err().contains("extrapolation order 3"));
+        for r in ["0", "1.5", "NaN"] {
+            assert!(with(&[("relaxation", r)]).unwrap_err().contains("relaxation"), "{r}");
+        }
+        for h in ["0", "inf", "NaN"] {
+            assert!(with(&[("step", h)]).unwrap_err().contains("macro step must be positive"), "{h}");
+        }
+    }
 }
