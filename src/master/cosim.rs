@@ -1306,6 +1306,16 @@ mod tests {
         assert!(Settings::for_system(&system).unwrap_err().contains("macro step must be positive"));
     }
 
+    /// The real-time factor is wall time over simulated time (the recorded rows' span); a run
+    /// with no span has none.
+    #[test]
+    fn real_time_factor_is_wall_over_simulated_time() {
+        let run = Run { rows: vec![vec![0.5, 1.0], vec![1.0, 2.0], vec![2.5, 3.0]], wall_seconds: 3.0, ..Run::default() };
+        assert_eq!(run.real_time_factor(), 1.5);
+        assert!(Run { rows: vec![vec![1.0]], wall_seconds: 3.0, ..Run::default() }.real_time_factor().is_nan());
+        assert!(Run::default().real_time_factor().is_nan());
+    }
+
     /// Every key of the annotation reaches its setting (each value differs from the default),
     /// and every check of `validate` refuses the value just past its limit by name.
     #[test]
