@@ -1,0 +1,156 @@
+//! The master's couplings in process (src/master/cosim.rs) on the two-mass oscillator (benchmark
+//! case 1, fmu/systems/oscillator/oscillator.ssd, the OscillatorA and OscillatorB FMUs built and
+//! packaged here), against the exact solution exp(At) z0. The same schemes are checked through the
+//! command line in tests/python; these run in seconds, so that a mutation of the master is
+//! tested in the time of one build (scripts/mutants src/master/cosim.rs --test '--test master_oscillator').
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+use tribodyn::fmi2::package::package;
+use tribodyn::master::cosim::{simulate, Algorithm, Loaded, Run, Settings};
+use tribodyn::master::system::System;
+use tribodyn::master::verification::TwoMass;
+
+/// The oscillator system with its components' sources replaced by FMUs packaged from this
+/// build's cdylibs.
+fn system() -> System {
+    static FMUS: OnceLock<[PathBuf; 2]> = OnceLock::new();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let fmus = FMUS.get_or_init(|| {
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let status = std::process::Command::new(cargo)
+            .args(["build", "--quiet", "-p", "oscillator_a", "-p", "oscillator_b", "--lib"])
+            .current_dir(root)
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building the oscillator cdylibs failed");
+        let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+        let out = target.join("master-oscillator-fmus");
+        std::fs::create_dir_all(&out).unwrap();
+        ["oscillator_a", "oscillator_b"].map(|c| package(&target.join(format!("debug/lib{c}.so")), None, None, &out).unwrap().fmu)
+    });
+    let mut system = System::read(&root.join("fmu/systems/oscillator/oscillator.ssd")).unwrap();
+    for c in &mut system.components {
+        c.source = fmus[if c.source.ends_with("OscillatorA.fmu") { 0 } else { 1 }].clone();
+    }
+    system
+}
+
+/// Two seconds of the benchmark's ten: some ten periods of the fast mode (5.3 Hz).
+const STOP: f64 = 2.0;
+
+fn settings(algorithm: Algorithm, extrapolation: usize, step: f64) -> Settings {
+    Settings { algorithm, extrapolation, step, ..Settings::default() }
+}
+
+fn run(settings: &Settings) -> Run {
+    let system = system();
+    let loaded = Loaded::load(&system).unwrap();
+    simulate(&system, &loaded, settings, 0.0, STOP, &["a.x1".into(), "b.x2".into()]).unwrap()
+}
+
+/// The largest error of x1 and x2 against the exact solution over every `every`-th row.
+fn max_error(run: &Run, every: usize) -> f64 {
+    let case = TwoMass::case(1);
+    run.rows
+        .iter()
+        .step_by(every)
+        .map(|r| {
+            let z = case.exact(TwoMass::START, r[0]);
+            (r[1] - z[0]).abs().max((r[2] - z[2]).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The observed order of a scheme from the errors at H and H/2.
+fn order(algorithm: Algorithm, extrapolation: usize, step: f64) -> (f64, f64) {
+    let coarse = max_error(&run(&settings(algorithm, extrapolation, step)), 1);
+    let fine = max_error(&run(&settings(algorithm, extrapolation, step / 2.0)), 1);
+    (coarse, (coarse / fine).log2())
+}
+
+// Held inputs are first order; a polynomial of order k through the last communication points is
+// order k + 1, for Jacobi and Gauss–Seidel alike (the held-input error of each connection is that
+// of the polynomial over one step). The order is decided: log2 of the halving ratio within 0.5 of
+// it. The linear-implicit coupling, which solves the interface at each step, is far better than
+// Jacobi with held inputs at the same step.
+#[test]
+fn each_coupling_converges_at_its_order() {
+    for (algorithm, extrapolation, expected) in [(Algorithm::Jacobi, 0, 1.0), (Algorithm::GaussSeidel, 0, 1.0), (Algorithm::Jacobi, 1, 2.0), (Algorithm::GaussSeidel, 1, 2.0), (Algorithm::GaussSeidel, 2, 3.0)] {
+        let (error, observed) = order(algorithm, extrapolation, 1e-3);
+        eprintln!("{} extrapolation {extrapolation}: error {error:.3e} m at 1 ms, order {observed:.2}", algorithm.name());
+        assert!((observed - expected).abs() < 0.5, "{} extrapolation {extrapolation}: order {observed}", algorithm.name());
+    }
+    let held = max_error(&run(&settings(Algorithm::Jacobi, 0, 1e-3)), 1);
+    let implicit = max_error(&run(&settings(Algorithm::LinearImplicit, 1, 1e-3)), 1);
+    eprintln!("linear-implicit {implicit:.3e} m against Jacobi held {held:.3e} m");
+    assert!(implicit < held / 100.0, "{implicit} vs {held}");
+}
+
+// Multi-rate, either side slow (every second macro step): the slow component's connections keep
+// the error of 2H and the fast one's get that of H, so the error at the slow component's
+// communication points lies between the single-rate runs at H and 2H, and stays second order.
+#[test]
+fn multi_rate_lies_between_the_single_rates() {
+    let h = 5e-4;
+    let single_fast = max_error(&run(&settings(Algorithm::Jacobi, 1, h)), 1);
+    let single_slow = max_error(&run(&settings(Algorithm::Jacobi, 1, 2.0 * h)), 1);
+    for slow in ["a", "b"] {
+        let multi = |step: f64| {
+            let mut s = settings(Algorithm::Jacobi, 1, step);
+            s.rates.insert(slow.into(), 2);
+            max_error(&run(&s), 2)
+        };
+        let (at_h, at_half) = (multi(h), multi(h / 2.0));
+        eprintln!("{slow} slow: {at_h:.4e} m between {single_fast:.4e} and {single_slow:.4e}; ratio {:.2}", at_h / at_half);
+        assert!(single_fast < at_h && at_h <= single_slow, "{slow} slow: {at_h}");
+        assert!(((at_h / at_half).log2() - 2.0).abs() < 0.5, "{slow} slow: ratio {}", at_h / at_half);
+    }
+}
+
+// Step doubling: a tighter tolerance takes more steps, rejects some, and is more accurate (an
+// error at least ten times smaller for a hundred times the tolerance: the local error is
+// second order, the global one follows the tolerance to the power 1/2 or better).
+#[test]
+fn a_tighter_step_tolerance_takes_more_and_smaller_steps() {
+    let with = |tolerance: f64| {
+        let mut s = settings(Algorithm::GaussSeidel, 2, 1e-3);
+        s.step_tolerance = Some(tolerance);
+        run(&s)
+    };
+    let (coarse, fine) = (with(1e-5), with(1e-7));
+    eprintln!("1e-5: {} rows, {} rejected, {:.3e} m; 1e-7: {} rows, {} rejected, {:.3e} m", coarse.rows.len(), coarse.rejected_steps, max_error(&coarse, 1), fine.rows.len(), fine.rejected_steps, max_error(&fine, 1));
+    assert!(fine.rows.len() > 2 * coarse.rows.len() && fine.rejected_steps > 0);
+    assert!(max_error(&fine, 1) < max_error(&coarse, 1) / 10.0);
+    assert!(fine.rows.windows(2).all(|w| w[1][0] > w[0][0]), "time goes forward");
+    assert_eq!(fine.rows.last().unwrap()[0], STOP);
+}
+
+// The output interval records the same run at its own times: 0, 0.1, …, 2 s, each row equal
+// to the every-step row at that time (the same steps).
+#[test]
+fn the_output_interval_samples_the_same_run() {
+    let s = settings(Algorithm::GaussSeidel, 1, 1e-3);
+    let every = run(&s);
+    let sparse = run(&Settings { output_interval: Some(0.1), ..s });
+    assert_eq!(sparse.rows.len(), 21);
+    for (k, row) in sparse.rows.iter().enumerate() {
+        assert!((row[0] - 0.1 * k as f64).abs() < 1e-9, "row {k} at {}", row[0]);
+        let same = every.rows.iter().find(|r| (r[0] - row[0]).abs() < 1e-9).expect("a step at the row's time");
+        assert_eq!(same, row);
+    }
+    assert_eq!(every.macro_steps, sparse.macro_steps);
+}
+
+// Without the exchange at communication points (libcosim's and fmpy's scheme) a's coupling force,
+// which follows b's position at once, is read with the input it stepped with; with it, the
+// force is consistent with b's new position. Held inputs: both first order, the consistent
+// exchange the more accurate.
+#[test]
+fn the_exchange_makes_the_communication_point_consistent() {
+    let consistent = settings(Algorithm::Jacobi, 0, 1e-3);
+    let plain = Settings { consistent_exchange: false, ..consistent.clone() };
+    let (with, without) = (max_error(&run(&consistent), 1), max_error(&run(&plain), 1));
+    eprintln!("exchange {with:.3e} m, none {without:.3e} m");
+    assert!(with < without, "{with} vs {without}");
+}
