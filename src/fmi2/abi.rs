@@ -837,6 +837,18 @@ mod tests {
     use crate::fmi2::{Context, DefaultExperiment, ModelError, ModelInfo, Values, Variable};
     use crate::master::conformance::{capture_logs, messages};
 
+    /// The committed-copy check of the generated files passes on the file as committed and fails
+    /// on any other content, naming the file.
+    #[test]
+    fn a_stale_committed_copy_fails_naming_the_file() {
+        let crate_dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fmu/journal_bearing");
+        let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        assert_committed_copy(crate_dir, "README.md", &readme);
+        let stale = std::panic::catch_unwind(|| assert_committed_copy(crate_dir, "README.md", "another text"));
+        let message = *stale.expect_err("a stale copy must fail").downcast::<String>().unwrap();
+        assert!(message.contains("README.md is stale or missing"), "{message}");
+    }
+
     /// Callbacks with the fmi crate's logger and no allocator (the export layer allocates itself).
     fn logging_callbacks() -> fmi2CallbackFunctions {
         fmi2CallbackFunctions {

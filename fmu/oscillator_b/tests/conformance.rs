@@ -102,3 +102,42 @@ fn outputs_do_not_follow_the_force_until_a_step() {
     assert_eq!(free.step(0.0, 1e-3), OK);
     assert!(i.get(&outputs).1[1] > free.get(&outputs).1[1]);
 }
+
+/// A step longer than `max_step` returns fmi2Discard (not OK, not Error; its reason goes to the
+/// log only with debug logging on, logStatusDiscard). The instance is then in stepFailed, where a
+/// further step is refused; a state saved before the step restores it, and the step shortened
+/// succeeds (how a master retries a discarded step).
+#[test]
+fn a_step_past_max_step_is_discarded_and_retried_from_a_saved_state() {
+    let _serial = serial();
+    let lib = library();
+    let i = instance(lib, "discard", &[("max_step", 1e-3)], 10.0);
+    let mut saved: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut saved), OK);
+    assert_eq!(i.step(0.0, 2e-3), fmi_sys::fmi2::fmi2Status_fmi2Discard, "{:?}", i.log());
+    assert_ne!(i.step(0.0, 1e-3), OK, "a step after a discarded one, without restoring a state");
+    assert_eq!(i.set_state(saved), OK, "{:?}", i.log());
+    assert_eq!(i.step(0.0, 1e-3), OK, "{:?}", i.log());
+    assert_eq!(i.free_state(&mut saved), OK);
+}
+
+/// An FMU state taken from another model's instance (OscillatorA's, loaded beside it) is refused
+/// by fmi2SetFMUstate with a reason, and the instance goes on as it was: each model tags its
+/// states with its own identifier.
+#[test]
+fn a_state_of_another_model_is_refused() {
+    let _serial = serial();
+    let lib = library();
+    static OTHER: OnceLock<Library> = OnceLock::new();
+    let other = OTHER.get_or_init(|| {
+        let xml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/OscillatorA.xml")).unwrap();
+        build_and_load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../oscillator_a"), "oscillator_a", &xml)
+    });
+    let a = Instance::initialized(other, "foreign_a");
+    let mut state: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(a.get_state(&mut state), OK);
+    let b = instance(lib, "foreign_b", &[], 10.0);
+    assert_eq!(b.set_state(state), tribodyn::master::conformance::ERROR);
+    assert!(b.log().iter().any(|l| l.contains("does not belong to this model")), "{:?}", b.log());
+    assert_eq!(a.free_state(&mut state), OK);
+}
