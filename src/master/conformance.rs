@@ -282,6 +282,22 @@ pub fn check_illegal_call_sequences(lib: &Library, prefix: &str) {
     let output = lib.first("output", None);
     let name = |s: &str| format!("{prefix}_{s}");
 
+    // What FMI 2.0 allows in every state (its state machine) works before and during
+    // initialization too: debug logging, the FMU state, reset.
+    let i = Instance::new(lib, &name("any_state"));
+    for phase in ["Instantiated", "InitializationMode"] {
+        if phase == "InitializationMode" {
+            assert_eq!(i.setup(), OK);
+            assert_eq!(i.enter(), OK);
+        }
+        assert_eq!(unsafe { lib.binding.fmi2SetDebugLogging(i.c, 0, 0, std::ptr::null()) }, OK, "{phase}: {:?}", i.log());
+        let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(i.get_state(&mut state), OK, "{phase}: {:?}", i.log());
+        assert_eq!(i.set_state(state), OK, "{phase}: {:?}", i.log());
+        assert_eq!(i.free_state(&mut state), OK, "{phase}: {:?}", i.log());
+    }
+    assert_eq!(i.reset(), OK, "{:?}", i.log());
+
     let i = Instance::new(lib, &name("step_before_init"));
     assert_eq!(i.step(0.0, 1e-3), ERROR);
     assert_logged(&i, "fmi2DoStep is not allowed in state Instantiated");
