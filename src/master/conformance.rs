@@ -276,6 +276,16 @@ pub fn assert_logged(i: &Instance, what: &str) {
 }
 
 /// Every call the FMI 2.0 state machine forbids fails with fmi2Error and a reason.
+/// The calls FMI 2.0 allows in every state succeed in `phase`: debug logging, and getting,
+/// setting and freeing the FMU state.
+pub fn assert_any_state_calls(lib: &Library, i: &Instance, phase: &str) {
+    assert_eq!(unsafe { lib.binding.fmi2SetDebugLogging(i.c, 0, 0, std::ptr::null()) }, OK, "{phase}: {:?}", i.log());
+    let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut state), OK, "{phase}: {:?}", i.log());
+    assert_eq!(i.set_state(state), OK, "{phase}: {:?}", i.log());
+    assert_eq!(i.free_state(&mut state), OK, "{phase}: {:?}", i.log());
+}
+
 pub fn check_illegal_call_sequences(lib: &Library, prefix: &str) {
     let input = lib.first("input", None);
     let fixed = lib.first("parameter", Some("fixed"));
@@ -283,18 +293,21 @@ pub fn check_illegal_call_sequences(lib: &Library, prefix: &str) {
     let name = |s: &str| format!("{prefix}_{s}");
 
     // What FMI 2.0 allows in every state (its state machine) works before and during
-    // initialization too: debug logging, the FMU state, reset.
+    // initialization and after termination too: debug logging, the FMU state, reset; and the
+    // outputs can be read once initialization has begun, after termination as well.
     let i = Instance::new(lib, &name("any_state"));
-    for phase in ["Instantiated", "InitializationMode"] {
+    for phase in ["Instantiated", "InitializationMode", "Terminated"] {
         if phase == "InitializationMode" {
             assert_eq!(i.setup(), OK);
             assert_eq!(i.enter(), OK);
+        } else if phase == "Terminated" {
+            assert_eq!(i.exit(), OK);
+            assert_eq!(i.terminate(), OK);
         }
-        assert_eq!(unsafe { lib.binding.fmi2SetDebugLogging(i.c, 0, 0, std::ptr::null()) }, OK, "{phase}: {:?}", i.log());
-        let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(i.get_state(&mut state), OK, "{phase}: {:?}", i.log());
-        assert_eq!(i.set_state(state), OK, "{phase}: {:?}", i.log());
-        assert_eq!(i.free_state(&mut state), OK, "{phase}: {:?}", i.log());
+        assert_any_state_calls(lib, &i, phase);
+        if phase != "Instantiated" {
+            assert_eq!(i.get(&[output]).0, OK, "{phase}: {:?}", i.log());
+        }
     }
     assert_eq!(i.reset(), OK, "{:?}", i.log());
 
