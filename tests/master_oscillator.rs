@@ -11,10 +11,10 @@ use tribodyn::master::cosim::{simulate, Algorithm, Loaded, Run, Settings};
 use tribodyn::master::system::System;
 use tribodyn::master::verification::TwoMass;
 
-/// The oscillator system with its components' sources replaced by FMUs packaged from this
-/// build's cdylibs.
+/// The oscillator system with its FMUs packaged from this build's cdylibs (found there by name:
+/// the test needs no earlier scripts/build-fmus).
 fn system() -> System {
-    static FMUS: OnceLock<[PathBuf; 2]> = OnceLock::new();
+    static FMUS: OnceLock<PathBuf> = OnceLock::new();
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmus = FMUS.get_or_init(|| {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
@@ -27,12 +27,16 @@ fn system() -> System {
         let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
         let out = target.join("master-oscillator-fmus");
         std::fs::create_dir_all(&out).unwrap();
-        ["oscillator_a", "oscillator_b"].map(|c| package(&target.join(format!("debug/lib{c}.so")), None, None, &out).unwrap().fmu)
+        for c in ["oscillator_a", "oscillator_b"] {
+            package(&target.join(format!("debug/lib{c}.so")), None, None, &out).unwrap();
+        }
+        out
     });
-    let mut system = System::read(&root.join("fmu/systems/oscillator/oscillator.ssd")).unwrap();
-    for c in &mut system.components {
-        c.source = fmus[if c.source.ends_with("OscillatorA.fmu") { 0 } else { 1 }].clone();
-    }
+    let ssd = root.join("fmu/systems/oscillator/oscillator.ssd");
+    let xml = std::fs::read_to_string(&ssd).unwrap();
+    // Resolved against the packaged directory: the SSD's relative FMU names are found there.
+    let system = System::parse_ssd(&xml, fmus, &[fmus.clone()]).unwrap();
+    assert!(system.components.iter().all(|c| c.source.starts_with(fmus)));
     system
 }
 
