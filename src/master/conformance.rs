@@ -311,6 +311,13 @@ pub fn check_illegal_call_sequences(lib: &Library, prefix: &str) {
     }
     assert_eq!(i.reset(), OK, "{:?}", i.log());
 
+    // A stop time before the start time is refused; equal to it, accepted.
+    let i = Instance::new(lib, &name("stop_before_start"));
+    assert_eq!(unsafe { lib.binding.fmi2SetupExperiment(i.c, 0, 0.0, 1.0, 1, 0.5) }, ERROR);
+    assert_logged(&i, "stopTime 0.5 is before startTime 1");
+    let i = Instance::new(lib, &name("stop_at_start"));
+    assert_eq!(unsafe { lib.binding.fmi2SetupExperiment(i.c, 0, 0.0, 1.0, 1, 1.0) }, OK, "{:?}", i.log());
+
     let i = Instance::new(lib, &name("step_before_init"));
     assert_eq!(i.step(0.0, 1e-3), ERROR);
     assert_logged(&i, "fmi2DoStep is not allowed in state Instantiated");

@@ -160,3 +160,20 @@ fn outputs_are_the_short_bearings_closed_form() {
         }
     }
 }
+
+/// The outputs follow each new input at once and return to the same bits with the same input:
+/// the force at ε = 0.3, then 0.6, then 0.3 again.
+#[test]
+fn outputs_are_recomputed_for_each_new_input() {
+    let _serial = tribodyn::master::conformance::serial();
+    let lib = library();
+    let i = Instance::initialized(lib, "new_inputs");
+    let (x, force) = (lib.vr("journal_x"), [lib.vr("force_x"), lib.vr("force_y")]);
+    let at = |e: f64| {
+        assert_eq!(i.set(&[x], &[e * C]), OK);
+        i.get(&force).1
+    };
+    let (first, other, again) = (at(0.3), at(0.6), at(0.3));
+    assert!(other[0].hypot(other[1]) > 2.0 * first[0].hypot(first[1]), "{first:?} {other:?}");
+    assert_eq!(first, again);
+}

@@ -148,3 +148,23 @@ fn coupled_with_oscillator_b_it_converges_to_the_exact_two_mass_solution() {
     assert!(coarse < 1e-2, "{coarse:e}");
     assert!((1.7..2.3).contains(&(coarse / fine)), "first order: {coarse:e} / {fine:e}");
 }
+
+/// In initialization mode a fixed parameter can still be set (FMI 2.0: initial = exact), and the
+/// outputs follow it even after they were read once: with x1 = 0 and x2 = 0.5 m the coupling
+/// force is −kc · 0.5, −50 N at kc = 100 and −100 N at kc = 200.
+#[test]
+fn a_parameter_set_during_initialization_is_used() {
+    let _serial = serial();
+    let lib = library();
+    let i = Instance::new(lib, "init_parameter");
+    assert_eq!(i.setup(), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.set(&[lib.vr("x2")], &[0.5]), OK);
+    let (kc, force) = (lib.vr("kc"), lib.vr("coupling_force"));
+    for value in [100.0, 200.0] {
+        assert_eq!(i.set(&[kc], &[value]), OK, "{:?}", i.log());
+        assert_eq!(i.get(&[force]), (OK, vec![-0.5 * value]), "{:?}", i.log());
+    }
+    assert_eq!(i.exit(), OK);
+    assert_eq!(i.get(&[force]), (OK, vec![-100.0]));
+}
