@@ -47,7 +47,6 @@ pub enum Call {
     FmuState,
     DirectionalDerivative,
     SetInputDerivatives,
-    GetOutputDerivatives,
     DoStep,
     CancelStep,
     Status,
@@ -75,9 +74,6 @@ impl Call {
             Call::Get | Call::DirectionalDerivative => after_init,
             Call::Set | Call::SetInputDerivatives => {
                 Instantiated.bit() | InitializationMode.bit() | StepComplete.bit()
-            }
-            Call::GetOutputDerivatives => {
-                StepComplete.bit() | StepFailed.bit() | Terminated.bit() | Error.bit()
             }
             Call::DoStep => StepComplete.bit(),
             Call::CancelStep => 0,

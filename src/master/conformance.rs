@@ -475,6 +475,23 @@ pub fn check_unsupported_functions(lib: &Library, prefix: &str) {
     assert_eq!(i.step(0.0, 0.25e-3), OK);
     assert_eq!(unsafe { b.fmi2GetRealStatus(i.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time) }, OK);
     assert_eq!(time, 0.25e-3);
+    // After fmi2Terminate the status calls still answer (FMI 2.0 allows them there); before
+    // initialization they are refused.
+    assert_eq!(i.terminate(), OK);
+    assert_status_calls(lib, &i, sys::fmi2Status_fmi2OK, 0.25e-3, "Terminated");
+    let j = Instance::new(lib, &format!("{prefix}_status_early"));
+    assert_eq!(unsafe { b.fmi2GetRealStatus(j.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time) }, ERROR);
+}
+
+/// fmi2GetStatus (the do-step status), fmi2GetRealStatus (the last successful time) and
+/// fmi2GetBooleanStatus (terminated: never asked for) in `phase`.
+pub fn assert_status_calls(lib: &Library, i: &Instance, do_step: sys::fmi2Status, last_time: f64, phase: &str) {
+    let b = &lib.binding;
+    let (mut status, mut time, mut terminated) = (99, f64::NAN, 1);
+    assert_eq!(unsafe { b.fmi2GetStatus(i.c, sys::fmi2StatusKind_fmi2DoStepStatus, &mut status) }, OK, "{phase}: {:?}", i.log());
+    assert_eq!(unsafe { b.fmi2GetRealStatus(i.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time) }, OK, "{phase}");
+    assert_eq!(unsafe { b.fmi2GetBooleanStatus(i.c, sys::fmi2StatusKind_fmi2Terminated, &mut terminated) }, OK, "{phase}");
+    assert_eq!((status, time, terminated), (do_step, last_time, 0), "{phase}");
 }
 
 /// Restoring a state (in memory, from bytes into another instance, or into a model built

@@ -115,10 +115,12 @@ fn a_step_past_max_step_is_discarded_and_retried_from_a_saved_state() {
     let mut saved: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(i.get_state(&mut saved), OK);
     assert_eq!(i.step(0.0, 2e-3), fmi_sys::fmi2::fmi2Status_fmi2Discard, "{:?}", i.log());
-    assert_ne!(i.step(0.0, 1e-3), OK, "a step after a discarded one, without restoring a state");
-    // In stepFailed the outputs can be read, and logging and the FMU state work as everywhere.
+    // In stepFailed the outputs can be read, the do-step status is Discard, and logging and the
+    // FMU state work as everywhere.
     assert_eq!(i.get(&[lib.vr("x2")]).0, OK, "{:?}", i.log());
+    tribodyn::master::conformance::assert_status_calls(lib, &i, fmi_sys::fmi2::fmi2Status_fmi2Discard, 0.0, "StepFailed");
     tribodyn::master::conformance::assert_any_state_calls(lib, &i, "StepFailed");
+    assert_ne!(i.step(0.0, 1e-3), OK, "a step after a discarded one, without restoring a state");
     assert_eq!(i.set_state(saved), OK, "{:?}", i.log());
     assert_eq!(i.step(0.0, 1e-3), OK, "{:?}", i.log());
     assert_eq!(i.free_state(&mut saved), OK);
