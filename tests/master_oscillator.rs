@@ -136,6 +136,7 @@ fn a_tighter_step_tolerance_takes_more_and_smaller_steps() {
 fn the_output_interval_samples_the_same_run() {
     let s = settings(Algorithm::GaussSeidel, 1, 1e-3);
     let every = run(&s);
+    assert_eq!(every.columns, ["time", "a.x1", "b.x2"]);
     let sparse = run(&Settings { output_interval: Some(0.1), ..s });
     assert_eq!(sparse.rows.len(), 21);
     for (k, row) in sparse.rows.iter().enumerate() {
