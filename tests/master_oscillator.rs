@@ -137,6 +137,11 @@ fn the_output_interval_samples_the_same_run() {
     let s = settings(Algorithm::GaussSeidel, 1, 1e-3);
     let every = run(&s);
     assert_eq!(every.columns, ["time", "a.x1", "b.x2"]);
+    // The time stays on the macro-step grid exactly (not a running sum of steps), after the
+    // start-up's two half steps.
+    for r in &every.rows[2..] {
+        assert_eq!(r[0], (r[0] / 1e-3).round() * 1e-3, "{}", r[0]);
+    }
     let sparse = run(&Settings { output_interval: Some(0.1), ..s });
     assert_eq!(sparse.rows.len(), 21);
     for (k, row) in sparse.rows.iter().enumerate() {
@@ -158,4 +163,15 @@ fn the_exchange_makes_the_communication_point_consistent() {
     let (with, without) = (max_error(&run(&consistent), 1), max_error(&run(&plain), 1));
     eprintln!("exchange {with:.3e} m, none {without:.3e} m");
     assert!(with < without, "{with} vs {without}");
+}
+
+// With component timing on, each component's time inside its FMI calls is reported by name,
+// each between zero and the run's wall time, together within it.
+#[test]
+fn component_times_are_within_the_wall_time() {
+    let run = run(&Settings { time_components: true, ..settings(Algorithm::GaussSeidel, 1, 1e-3) });
+    let names: Vec<&str> = run.component_seconds.iter().map(|c| c.0.as_str()).collect();
+    assert_eq!(names, ["a", "b"]);
+    let inside: f64 = run.component_seconds.iter().map(|c| c.1).sum();
+    assert!(run.component_seconds.iter().all(|c| c.1 > 0.0) && inside <= run.wall_seconds, "{:?} in {} s", run.component_seconds, run.wall_seconds);
 }
