@@ -229,6 +229,14 @@ pub fn build_and_load(manifest_dir: &Path, package: &str, model_description: &st
     Library::load(&target.join(format!("debug/lib{package}.so")), model_description).expect("loads")
 }
 
+/// Another FMU crate of the workspace, built and loaded beside the one under test, with its
+/// committed modelDescription/<model_identifier>.xml; `manifest_dir` is the calling crate's.
+pub fn build_and_load_sibling(manifest_dir: &Path, package: &str, model_identifier: &str) -> Library {
+    let description = manifest_dir.join(format!("../../modelDescription/{model_identifier}.xml"));
+    let xml = std::fs::read_to_string(&description).unwrap_or_else(|e| panic!("{} (scripts/build-fmus): {e}", description.display()));
+    build_and_load(manifest_dir, package, &xml)
+}
+
 /// How a test drives an FMU: the inputs it sets, their values at step n, and the step size.
 pub struct Drive {
     pub inputs: Vec<u32>,
@@ -275,7 +283,6 @@ pub fn assert_logged(i: &Instance, what: &str) {
     assert!(log.iter().any(|m| m.contains(what)), "expected a log line containing '{what}', got {log:?}");
 }
 
-/// Every call the FMI 2.0 state machine forbids fails with fmi2Error and a reason.
 /// The calls FMI 2.0 allows in every state succeed in `phase`: debug logging, and getting,
 /// setting and freeing the FMU state.
 pub fn assert_any_state_calls(lib: &Library, i: &Instance, phase: &str) {
@@ -286,6 +293,7 @@ pub fn assert_any_state_calls(lib: &Library, i: &Instance, phase: &str) {
     assert_eq!(i.free_state(&mut state), OK, "{phase}: {:?}", i.log());
 }
 
+/// Every call the FMI 2.0 state machine forbids fails with fmi2Error and a reason.
 pub fn check_illegal_call_sequences(lib: &Library, prefix: &str) {
     let input = lib.first("input", None);
     let fixed = lib.first("parameter", Some("fixed"));
@@ -596,7 +604,7 @@ pub fn check_no_leaks(lib: &Library, d: &Drive, prefix: &str) {
     // 32-byte chunk for any request up to 24 bytes). The noise needs the allowance: a model
     // cycling large buffers (the skirt film: ~100 kB per cycle) moves glibc's free lists by
     // 4–8 kB in a window without leaking. Checked by leaking one 16-byte block per
-    // instantiate: growth [32000, 32000, 32000] fails it.
+    // instantiate: growth [32064, 32000, 32000] fails it.
     let cleanest = *growth.iter().min().expect("three windows");
     assert!(cleanest <= 8192, "the heap grew in every window of 1000 cycles (by {growth:?} bytes): at least {} bytes a cycle", cleanest / 1000);
 }

@@ -584,6 +584,11 @@ impl<'a> Master<'a> {
         Ok(v[0])
     }
 
+    /// Link k's source value: the one held for it in `fixed`, else its output now.
+    fn read_or_held(&mut self, link: usize, fixed: &[Option<f64>]) -> Result<f64, String> {
+        fixed[link].map_or_else(|| self.read(link), Ok)
+    }
+
     fn write(&mut self, link: usize, source_value: f64) -> Result<(), String> {
         let l = &self.links[link];
         let value = l.factor * source_value + l.offset;
@@ -601,8 +606,7 @@ impl<'a> Master<'a> {
     /// multi-rate source still ahead of the communication point gives the polynomial through its
     /// own communication points (`ahead_values`), not its output at its window's end.
     fn exchange_with(&mut self, fixed: &[Option<f64>]) -> Result<Vec<f64>, String> {
-        let read_or_fixed = |m: &mut Self, k: usize| fixed[k].map_or_else(|| m.read(k), Ok);
-        let mut values: Vec<f64> = (0..self.links.len()).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
+        let mut values: Vec<f64> = (0..self.links.len()).map(|k| self.read_or_held(k, fixed)).collect::<Result<_, _>>()?;
         for iteration in 0..50 {
             if iteration == 8 && self.newton_possible() {
                 // Not settled by substitution (a stiff loop does not contract): Newton with the
@@ -612,7 +616,7 @@ impl<'a> Master<'a> {
             for (k, &v) in values.iter().enumerate() {
                 self.write(k, v)?;
             }
-            let next: Vec<f64> = (0..self.links.len()).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
+            let next: Vec<f64> = (0..self.links.len()).map(|k| self.read_or_held(k, fixed)).collect::<Result<_, _>>()?;
             let settled = next.iter().zip(&values).all(|(a, b)| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()));
             values = next;
             if settled {
@@ -632,15 +636,14 @@ impl<'a> Master<'a> {
     /// connection j drives (the interface Jacobian). Returns the source values, one per link.
     fn exchange_newton(&mut self, fixed: &[Option<f64>]) -> Result<Vec<f64>, String> {
         let n = self.links.len();
-        let read_or_fixed = |m: &mut Self, k: usize| fixed[k].map_or_else(|| m.read(k), Ok);
-        let mut u: Vec<f64> = (0..n).map(|k| read_or_fixed(self, k).map(|y| self.links[k].factor * y + self.links[k].offset)).collect::<Result<_, _>>()?;
+        let mut u: Vec<f64> = (0..n).map(|k| self.read_or_held(k, fixed).map(|y| self.links[k].factor * y + self.links[k].offset)).collect::<Result<_, _>>()?;
         for _ in 0..50 {
             for (k, &x) in u.iter().enumerate() {
                 let l = &self.links[k];
                 let (to, vr) = (l.to, l.to_vr);
                 self.slaves[to].set_real(&[vr], &[x])?;
             }
-            let y: Vec<f64> = (0..n).map(|k| read_or_fixed(self, k)).collect::<Result<_, _>>()?;
+            let y: Vec<f64> = (0..n).map(|k| self.read_or_held(k, fixed)).collect::<Result<_, _>>()?;
             let r: Vec<f64> = (0..n).map(|k| u[k] - (self.links[k].factor * y[k] + self.links[k].offset)).collect();
             let scale = u.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
             if r.iter().all(|x| x.abs() <= 1e-12 * scale) {
@@ -1131,10 +1134,9 @@ impl<'a> Master<'a> {
 
     /// Multi-rate: for each link whose source has stepped past `now` (a slow component inside
     /// its window), the source's value at `now` on the polynomial through its communication
-    /// points and its window's end, the order of the extrapolation (at least linear); None for
-    /// the others. A faster component's feedthrough outputs at `now` then see the slow one where
-    /// it is at `now`: its output at the window's end, a whole window ahead, made that
-    /// component's communication-point values first order in the step (issue 25).
+    /// points and its window's end (of the extrapolation's order, at least linear); None for the
+    /// others. The exchange at `now` then gives a faster component the slow one's value at `now`:
+    /// its output at the window's end, a whole window ahead, made the run first order.
     fn ahead_values(&mut self, now: f64, h: f64) -> Result<Vec<Option<f64>>, String> {
         let order = self.settings.extrapolation.max(1);
         (0..self.links.len())

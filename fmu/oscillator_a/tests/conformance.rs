@@ -4,7 +4,7 @@
 
 use std::path::Path;
 use std::sync::OnceLock;
-use tribodyn::master::conformance::{build_and_load, serial, Drive, Instance, Library, OK};
+use tribodyn::master::conformance::{build_and_load, build_and_load_sibling, serial, Drive, Instance, Library, OK};
 use tribodyn::master::verification::{underdamped, TwoMass};
 
 fn library() -> &'static Library {
@@ -112,11 +112,7 @@ fn coupled_with_oscillator_b_it_converges_to_the_exact_two_mass_solution() {
     let _serial = serial();
     let a = library();
     static B: OnceLock<Library> = OnceLock::new();
-    let b = B.get_or_init(|| {
-        let description = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/OscillatorB.xml");
-        let xml = std::fs::read_to_string(&description).expect("modelDescription/OscillatorB.xml (scripts/build-fmus)");
-        build_and_load(Path::new(env!("CARGO_MANIFEST_DIR")), "oscillator_b", &xml)
-    });
+    let b = B.get_or_init(|| build_and_load_sibling(Path::new(env!("CARGO_MANIFEST_DIR")), "oscillator_b", "OscillatorB"));
     let exact = TwoMass::case(2).exact(TwoMass::START, 1.0);
     let error = |h: f64| -> f64 {
         let damped = [("c1", 0.01), ("cc", 0.01)];

@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::sync::OnceLock;
 use tribodyn::master::verification::underdamped;
-use tribodyn::master::conformance::{build_and_load, serial, Drive, Instance, Library, OK};
+use tribodyn::master::conformance::{build_and_load, build_and_load_sibling, serial, Drive, Instance, Library, OK};
 
 fn library() -> &'static Library {
     static LIB: OnceLock<Library> = OnceLock::new();
@@ -134,10 +134,7 @@ fn a_state_of_another_model_is_refused() {
     let _serial = serial();
     let lib = library();
     static OTHER: OnceLock<Library> = OnceLock::new();
-    let other = OTHER.get_or_init(|| {
-        let xml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/OscillatorA.xml")).unwrap();
-        build_and_load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../oscillator_a"), "oscillator_a", &xml)
-    });
+    let other = OTHER.get_or_init(|| build_and_load_sibling(Path::new(env!("CARGO_MANIFEST_DIR")), "oscillator_a", "OscillatorA"));
     let a = Instance::initialized(other, "foreign_a");
     let mut state: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(a.get_state(&mut state), OK);
