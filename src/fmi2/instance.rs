@@ -775,3 +775,252 @@ impl<'a> Reader<'a> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The state machine's bookkeeping on a small model whose outputs show every value it was
+    //! built from: which change rebuilds or re-evaluates, what a state restores, which
+    //! communication points and derivative seeds are accepted.
+    use super::*;
+    use crate::fmi2::variables::Start;
+    use crate::fmi2::{DefaultExperiment, ModelInfo};
+    use std::cell::Cell;
+    use std::ffi::CString;
+
+    thread_local! {
+        static BUILDS: Cell<usize> = const { Cell::new(0) };
+        static EVALUATIONS: Cell<usize> = const { Cell::new(0) };
+    }
+
+    fn counts() -> (usize, usize) {
+        (BUILDS.get(), EVALUATIONS.get())
+    }
+
+    const P: u32 = 0;
+    const U: u32 = 1;
+    const Y: u32 = 2;
+    const ROOT: u32 = 3;
+
+    const fn boolean_parameter(vr: ValueRef, name: &'static str) -> Variable {
+        let mut v = Variable::integer_parameter(vr, name, 0);
+        v.var_type = VarType::Boolean;
+        v.start = Start::Boolean(false);
+        v
+    }
+
+    static VARIABLES: [Variable; 7] = [
+        Variable::parameter(P, "p", 1.0),
+        Variable::input(U, "u", 0.0),
+        Variable::output(Y, "y"),
+        Variable::output(ROOT, "root"),
+        Variable::integer_parameter(0, "n", 0),
+        boolean_parameter(0, "b"),
+        Variable::string_parameter(0, "s", ""),
+    ];
+
+    static INFO: ModelInfo = ModelInfo {
+        model_identifier: "Probe",
+        model_name: "Probe",
+        description: "",
+        version: "1",
+        variables: &VARIABLES,
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
+        documentation: "",
+        can_interpolate_inputs: false,
+    };
+
+    /// y = p u + x u + n + b + len(s) with the parameters taken when built, and the state
+    /// dx/dt = u; root = √u (NaN for a negative input).
+    #[derive(Clone)]
+    struct Probe {
+        p: f64,
+        offset: f64,
+        x: f64,
+    }
+
+    impl Model for Probe {
+        fn info() -> &'static ModelInfo {
+            &INFO
+        }
+        fn new(v: &Values, _: &Context) -> Result<Self, String> {
+            BUILDS.set(BUILDS.get() + 1);
+            let offset = v.integer(0) as f64 + v.booleans[0] as u8 as f64 + v.string(0).len() as f64;
+            Ok(Probe { p: v.real(P), offset, x: 0.0 })
+        }
+        fn evaluate(&mut self, v: &mut Values, _: f64) -> Result<(), ModelError> {
+            EVALUATIONS.set(EVALUATIONS.get() + 1);
+            let u = v.real(U);
+            v.set_real(Y, self.p * u + self.x * u + self.offset);
+            v.set_real(ROOT, u.sqrt());
+            Ok(())
+        }
+        fn do_step(&mut self, v: &mut Values, time: f64, step: f64) -> Result<(), ModelError> {
+            self.x += v.real(U) * step;
+            self.evaluate(v, time + step)
+        }
+        fn state(&self) -> Vec<f64> {
+            vec![self.x]
+        }
+        fn set_state(&mut self, state: &[f64]) -> Result<(), String> {
+            self.x = state[0];
+            Ok(())
+        }
+    }
+
+    fn probe() -> Instance<Probe> {
+        Instance::new(Logger::new(None, std::ptr::null_mut(), CString::new("probe").unwrap(), false), None)
+    }
+
+    fn y(instance: &mut Instance<Probe>) -> f64 {
+        let mut out = [0.0];
+        instance.get_real(&[Y], &mut out).unwrap();
+        out[0]
+    }
+
+    /// An instance in initialization mode with the model built (its outputs read once).
+    fn initializing() -> Instance<Probe> {
+        let mut instance = probe();
+        instance.setup_experiment(0.0, None).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        instance.set_real(&[U], &[2.0]).unwrap();
+        assert_eq!(y(&mut instance), 2.0);
+        instance
+    }
+
+    #[test]
+    fn a_changed_integer_boolean_or_string_parameter_rebuilds_the_model_and_an_unchanged_one_does_not() {
+        let mut instance = initializing();
+        let (builds, _) = counts();
+        instance.set_integer(&[0], &[0]).unwrap();
+        instance.set_boolean(&[0], &[false]).unwrap();
+        instance.set_string(&[0], &[String::new()]).unwrap();
+        assert_eq!(y(&mut instance), 2.0);
+        assert_eq!(counts().0, builds, "values set again unchanged rebuilt the model");
+        instance.set_integer(&[0], &[3]).unwrap();
+        assert_eq!(y(&mut instance), 5.0);
+        instance.set_boolean(&[0], &[true]).unwrap();
+        assert_eq!(y(&mut instance), 6.0);
+        instance.set_string(&[0], &["four".to_string()]).unwrap();
+        assert_eq!(y(&mut instance), 10.0);
+        assert_eq!(counts().0, builds + 3, "each changed parameter rebuilds once");
+    }
+
+    /// The communication point may differ from the instance's time by the rounding a master
+    /// makes (1e-3 of the step plus 1e-9 of the time), inclusive, and by no more; at a large
+    /// time the relative part is what admits the master's own point.
+    #[test]
+    fn a_communication_point_within_the_rounding_allowance_is_accepted_and_beyond_it_refused() {
+        let mut instance = initializing();
+        instance.exit_initialization_mode().unwrap();
+        // At time 0 the allowance is 1e-3 step exactly (a power of two step keeps it exact).
+        let step = 1.0 / 1024.0;
+        let allowance = 1e-3 * step;
+        assert!(instance.do_step(allowance * 1.5, step).is_err(), "a gap of 1.5 allowances was accepted");
+        instance.do_step(allowance, step).unwrap();
+        assert_eq!(instance.time(), allowance + step);
+        let mut late = probe();
+        late.setup_experiment(1e4, None).unwrap();
+        late.enter_initialization_mode().unwrap();
+        late.exit_initialization_mode().unwrap();
+        // 1e-9 of the time (1e-5) is 10 allowances of 1e-3 step here.
+        let step = 1e-3;
+        late.do_step(1e4 + 5e-6, step).unwrap();
+        assert!(late.do_step(late.time() + 2e-5, step).is_err(), "a gap of twice the allowance was accepted");
+    }
+
+    /// A state taken before a parameter changed is restored with the model it was taken from,
+    /// not the model built since; one restored into the same build is not rebuilt.
+    #[test]
+    fn a_state_restores_its_own_parameters_and_the_same_build_is_not_rebuilt() {
+        let mut instance = initializing();
+        instance.exit_initialization_mode().unwrap();
+        instance.do_step(0.0, 0.5).unwrap();
+        let saved = instance.get_fmu_state().unwrap();
+        instance.do_step(0.5, 0.5).unwrap();
+        let continued = y(&mut instance);
+        let (builds, _) = counts();
+        instance.set_fmu_state(&saved).unwrap();
+        assert_eq!(counts().0, builds, "a state restored into its own build rebuilt the model");
+        instance.do_step(0.5, 0.5).unwrap();
+        assert_eq!(y(&mut instance), continued);
+
+        // Another instance of other parameters takes the state: its model is the saved one.
+        let mut other = probe();
+        other.setup_experiment(0.0, None).unwrap();
+        other.set_real(&[P], &[7.0]).unwrap();
+        other.enter_initialization_mode().unwrap();
+        other.exit_initialization_mode().unwrap();
+        other.set_fmu_state(&saved).unwrap();
+        other.do_step(0.5, 0.5).unwrap();
+        assert_eq!(y(&mut other), continued, "the restored state kept the other instance's model");
+    }
+
+    /// fmi2SerializeFMUstate and fmi2DeSerializeFMUstate carry the phase, the times and both
+    /// flags: outputs pending after an input changed are computed after the restore, and up
+    /// to date ones are not computed again.
+    #[test]
+    fn a_serialized_state_keeps_its_phase_times_and_pending_work() {
+        let mut instance = initializing();
+        instance.exit_initialization_mode().unwrap();
+        instance.do_step(0.0, 0.25).unwrap();
+        instance.set_real(&[U], &[4.0]).unwrap();
+        let pending = instance.get_fmu_state().unwrap();
+        assert!(pending.outputs_stale && !pending.model_stale);
+        let expected = 4.0 + 0.5 * 4.0;
+        let bytes = instance.serialize(&pending).unwrap();
+        let restored = instance.deserialize(&bytes).unwrap();
+        assert_eq!(
+            (restored.phase, restored.time, restored.start_time, restored.model_stale, restored.outputs_stale),
+            (pending.phase, pending.time, pending.start_time, pending.model_stale, pending.outputs_stale)
+        );
+        instance.set_fmu_state(&restored).unwrap();
+        assert_eq!(y(&mut instance), expected, "outputs pending in the state were not computed after the restore");
+
+        let current = instance.get_fmu_state().unwrap();
+        assert!(!current.outputs_stale && !current.model_stale);
+        let restored = instance.deserialize(&instance.serialize(&current).unwrap()).unwrap();
+        assert!(!restored.outputs_stale && !restored.model_stale);
+        instance.set_fmu_state(&restored).unwrap();
+        let before = counts();
+        assert_eq!(y(&mut instance), expected);
+        assert_eq!(counts(), before, "up-to-date outputs restored from bytes were rebuilt or evaluated again");
+    }
+
+    /// dy/du = p + x and dy/dp = u, from central differences (the probe gives no exact partial
+    /// derivatives): a parameter is a known only in initialization mode, an output never.
+    #[test]
+    fn directional_derivatives_take_inputs_always_and_parameters_only_in_initialization() {
+        let mut instance = initializing();
+        instance.set_real(&[P], &[3.0]).unwrap();
+        let mut d = [0.0];
+        instance.directional_derivative(&[Y], &[P], &[1.0], &mut d).unwrap();
+        assert!((d[0] - 2.0).abs() < 1e-8, "dy/dp = {} (u = 2)", d[0]);
+        assert!(instance.directional_derivative(&[Y], &[Y], &[1.0], &mut d).is_err(), "an output as a known");
+        instance.exit_initialization_mode().unwrap();
+        instance.do_step(0.0, 0.5).unwrap();
+        instance.directional_derivative(&[Y], &[U], &[2.0], &mut d).unwrap();
+        assert!((d[0] - 2.0 * (3.0 + 1.0)).abs() < 1e-7, "dy/du seeded 2 = {} (p = 3, x = 1)", d[0]);
+        let refused = instance.directional_derivative(&[Y], &[P], &[1.0], &mut d);
+        assert!(refused.unwrap_err().contains("cannot be a known in state StepComplete"));
+        assert!(instance.directional_derivative(&[P], &[U], &[1.0], &mut d).is_err(), "a parameter as an unknown");
+    }
+
+    /// A non-finite Real output is an error at fmi2GetReal and at fmi2DoStep.
+    #[test]
+    fn a_non_finite_output_is_refused_naming_it() {
+        let mut instance = initializing();
+        instance.set_real(&[U], &[-1.0]).unwrap();
+        let mut out = [0.0];
+        let refused = instance.get_real(&[Y], &mut out).unwrap_err();
+        assert!(refused.contains("'root' = NaN"), "{refused}");
+        let mut stepping = initializing();
+        stepping.exit_initialization_mode().unwrap();
+        stepping.set_real(&[U], &[-1.0]).unwrap();
+        assert!(stepping.do_step(0.0, 0.1).unwrap_err().contains("'root' = NaN"));
+    }
+
+    #[test]
+    fn the_probe_table_is_valid() {
+        INFO.validate().unwrap();
+    }
+}
