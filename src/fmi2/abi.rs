@@ -7,7 +7,7 @@
 // arrays of the lengths given), not one each function could restate.
 #![allow(clippy::missing_safety_doc)]
 
-use super::instance::{CallResult, Instance, Outcome, Snapshot};
+use super::instance::{fnv1a, CallResult, Instance, Outcome, Snapshot};
 use super::logger::{Category, Logger};
 use super::model::Model;
 use super::resource_uri::resource_path;
@@ -346,12 +346,7 @@ unsafe fn state_ref<'a, M: Model>(state: fmi2FMUstate) -> CallResult<&'a mut Tag
 
 /// A per-model tag, so a state from another model's FMU is refused.
 fn state_tag<M: Model>() -> u64 {
-    fnv1a(M::info().model_identifier)
-}
-
-/// The 64-bit FNV-1a hash (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-fn fnv1a(text: &str) -> u64 {
-    text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3))
+    fnv1a(M::info().model_identifier.as_bytes())
 }
 
 fn box_state<M: Model>(snapshot: Snapshot<M>) -> fmi2FMUstate {
@@ -845,10 +840,10 @@ mod tests {
     /// models apart, OscillatorA from OscillatorB too (one bit apart in the last byte).
     #[test]
     fn state_tags_are_fnv1a_and_differ_between_models() {
-        assert_eq!(fnv1a(""), 0xcbf2_9ce4_8422_2325);
-        assert_eq!(fnv1a("a"), 0xaf63_dc4c_8601_ec8c);
+        assert_eq!(fnv1a(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
         let ids = ["JournalBearing", "JournalBearingOrbit", "CrankTrain", "PistonSkirt", "RingPack", "OscillatorA", "OscillatorB"];
-        let tags: std::collections::BTreeSet<u64> = ids.iter().map(|id| fnv1a(id)).collect();
+        let tags: std::collections::BTreeSet<u64> = ids.iter().map(|id| fnv1a(id.as_bytes())).collect();
         assert_eq!(tags.len(), ids.len());
     }
 

@@ -117,7 +117,14 @@ enum SavedModel<M> {
 }
 
 const STATE_MAGIC: &[u8; 8] = b"TRIBODYN";
-const STATE_FORMAT: u32 = 2;
+/// Format 3 ends with the FNV-1a checksum of the bytes before it.
+const STATE_FORMAT: u32 = 3;
+
+/// The 64-bit FNV-1a hash (offset basis 0xcbf29ce484222325, prime 0x100000001b3). As a
+/// checksum it catches every change of one byte: each step is a bijection of the running hash.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3))
+}
 
 pub struct Instance<M: Model> {
     pub logger: Logger,
@@ -562,13 +569,15 @@ impl<M: Model> Instance<M> {
         };
         put_len(&mut w, state.len());
         state.iter().for_each(|x| w.extend_from_slice(&x.to_le_bytes()));
+        let checksum = fnv1a(&w);
+        w.extend_from_slice(&checksum.to_le_bytes());
         Ok(w)
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> CallResult<Snapshot<M>> {
         self.require(Call::FmuState, "fmi2DeSerializeFMUstate")?;
-        let mut r = Reader { bytes, at: 0 };
         let fail = |what: &str| format!("fmi2DeSerializeFMUstate: {what}");
+        let mut r = Reader { bytes, at: 0 };
         if r.take(8)? != STATE_MAGIC {
             return Err(fail("not a tribodyn FMU state"));
         }
@@ -576,6 +585,15 @@ impl<M: Model> Instance<M> {
         if format != STATE_FORMAT {
             return Err(fail(&format!("state format {format}, this FMU reads format {STATE_FORMAT}")));
         }
+        // The checksum first: a changed byte anywhere is refused before any of it is read.
+        let Some(body) = bytes.len().checked_sub(8).filter(|&n| n >= r.at) else {
+            return Err(fail("the state is truncated"));
+        };
+        let (bytes, sum) = bytes.split_at(body);
+        if fnv1a(bytes) != u64::from_le_bytes(sum.try_into().expect("8 bytes")) {
+            return Err(fail(&format!("the state's checksum does not match its {} bytes: it was changed or damaged", bytes.len())));
+        }
+        let mut r = Reader { bytes, at: r.at };
         let guid = String::from_utf8_lossy(r.bytes()?).into_owned();
         let info = M::info();
         if *guid != *self.guid {
@@ -918,6 +936,11 @@ mod tests {
         assert!(instance.do_step(allowance * 1.5, step).is_err(), "a gap of 1.5 allowances was accepted");
         instance.do_step(allowance, step).unwrap();
         assert_eq!(instance.time(), allowance + step);
+        for bad in [0.0, -step, f64::INFINITY, f64::NAN] {
+            let refused = instance.do_step(instance.time(), bad).unwrap_err();
+            assert!(refused.contains("must be positive and finite"), "step {bad}: {refused}");
+        }
+        assert!(instance.do_step(f64::NAN, step).is_err(), "a NaN communication point was accepted");
         let mut late = probe();
         late.setup_experiment(1e4, None).unwrap();
         late.enter_initialization_mode().unwrap();
@@ -1017,6 +1040,33 @@ mod tests {
         stepping.exit_initialization_mode().unwrap();
         stepping.set_real(&[U], &[-1.0]).unwrap();
         assert!(stepping.do_step(0.0, 0.1).unwrap_err().contains("'root' = NaN"));
+    }
+
+    /// Issue 20: a flipped bit anywhere in a serialized state, or a state cut short at any
+    /// length, is refused with the reason, and the instance keeps its own state.
+    #[test]
+    fn a_damaged_or_truncated_serialized_state_is_refused() {
+        let mut instance = initializing();
+        instance.exit_initialization_mode().unwrap();
+        instance.do_step(0.0, 0.25).unwrap();
+        let state = instance.get_fmu_state().unwrap();
+        let bytes = instance.serialize(&state).unwrap();
+        assert!(instance.deserialize(&bytes).is_ok());
+        for bit in 0..8 * bytes.len() {
+            let mut damaged = bytes.clone();
+            damaged[bit / 8] ^= 1 << (bit % 8);
+            let refused = instance.deserialize(&damaged).err().unwrap_or_else(|| panic!("bit {bit} flipped was accepted"));
+            assert!(refused.starts_with("fmi2DeSerializeFMUstate: "), "{refused}");
+        }
+        let mut flipped = bytes.clone();
+        flipped[40] ^= 4;
+        assert!(instance.deserialize(&flipped).err().unwrap().contains("checksum does not match"));
+        for length in 0..bytes.len() {
+            let refused = instance.deserialize(&bytes[..length]).err();
+            assert!(refused.is_some_and(|e| e.starts_with("fmi2DeSerializeFMUstate: ")), "cut to {length} bytes");
+        }
+        instance.do_step(0.25, 0.25).unwrap();
+        assert_eq!(y(&mut instance), 2.0 + 1.0 * 2.0);
     }
 
     #[test]

@@ -533,7 +533,8 @@ pub fn check_state_round_trips(lib: &Library, d: &Drive, prefix: &str) {
     assert_eq!(other.free_state(&mut restored), OK);
 }
 
-/// Garbage, truncated, other-format and other-model states are refused with a reason.
+/// Garbage, truncated, damaged (issue 20: the checksum), other-format and other-model states
+/// are refused with a reason.
 pub fn check_corrupt_states(lib: &Library, prefix: &str) {
     let i = Instance::initialized(lib, &format!("{prefix}_corrupt_state"));
     let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
@@ -545,11 +546,20 @@ pub fn check_corrupt_states(lib: &Library, prefix: &str) {
         b[at] ^= 0x01;
         b
     };
+    // Another model's state with a checksum that matches: the GUID is what refuses it.
+    let resealed = |mut b: Vec<u8>| {
+        let body = b.len() - 8;
+        let sum = crate::fmi2::instance::fnv1a(&b[..body]);
+        b[body..].copy_from_slice(&sum.to_le_bytes());
+        b
+    };
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("garbage", b"not a state at all".to_vec(), "not a tribodyn FMU state"),
-        ("truncated", bytes[..bytes.len() / 2].to_vec(), "truncated"),
+        ("truncated", bytes[..10].to_vec(), "truncated"),
+        ("halved", bytes[..bytes.len() / 2].to_vec(), "checksum does not match"),
         ("format", { let mut b = bytes.clone(); b[8] = 99; b }, "state format 99"),
-        ("model", flip(20), "another model or version"),
+        ("flipped", flip(bytes.len() / 2), "checksum does not match"),
+        ("model", resealed(flip(20)), "another model or version"),
     ];
     for (name, data, why) in cases {
         let j = Instance::initialized(lib, &format!("{prefix}_corrupt_{name}"));

@@ -212,8 +212,23 @@ impl Settings {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.step > 0.0 && self.step.is_finite()) {
-            return Err(format!("the macro step must be positive, got {}", self.step));
+        let positive = |what: &str, x: f64| {
+            if x > 0.0 && x.is_finite() { Ok(()) } else { Err(format!("{what} must be a positive finite number, got {x}")) }
+        };
+        positive("the macro step", self.step)?;
+        positive("the coupling tolerance", self.tolerance)?;
+        if let Some(tolerance) = self.step_tolerance {
+            positive("the step tolerance (relative)", tolerance)?;
+        }
+        positive("the minimum macro step", self.min_step)?;
+        if !(self.max_step >= self.min_step) {
+            return Err(format!("the maximum macro step {} must not be below the minimum {}", self.max_step, self.min_step));
+        }
+        if let Some(interval) = self.output_interval {
+            positive("the output interval", interval)?;
+        }
+        if self.max_iterations == 0 {
+            return Err("the coupling needs at least 1 iteration (max_iterations)".into());
         }
         if self.extrapolation > 2 {
             return Err(format!("extrapolation order {} is not 0, 1 or 2", self.extrapolation));
@@ -368,13 +383,33 @@ struct Sensitivity {
     matrix: nalgebra::DMatrix<f64>,
 }
 
+/// The run's span and its macro step agree: finite times, the stop after the start, a step no
+/// longer than the run and long enough to move the clock at the stop time (below 1e-12 of the
+/// time a sum of steps stands still, and the loop would never end).
+fn check_span(settings: &Settings, start: f64, stop: f64) -> Result<(), String> {
+    if !(start.is_finite() && stop.is_finite()) {
+        return Err(format!("the start time {start} and stop time {stop} must be finite"));
+    }
+    if !(stop > start) {
+        return Err(format!("stop time {stop} must be after start time {start}"));
+    }
+    let span = stop - start;
+    if settings.step > span {
+        return Err(format!("the macro step {} s is longer than the run, {span} s", settings.step));
+    }
+    let resolution = 1e-12 * start.abs().max(stop.abs());
+    let smallest = if settings.step_tolerance.is_some() { settings.min_step.min(settings.step) } else { settings.step };
+    if smallest <= resolution {
+        return Err(format!("a macro step of {smallest} s is below the clock's resolution at t = {stop} s ({resolution:e} s)"));
+    }
+    Ok(())
+}
+
 /// Simulates `system` from `start` to `stop`, recording `record` ("component.variable"; empty:
 /// every output of every component) at every macro step.
 pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f64, stop: f64, record: &[String]) -> Result<Run, String> {
     settings.validate()?;
-    if !(stop > start) {
-        return Err(format!("stop time {stop} must be after start time {start}"));
-    }
+    check_span(settings, start, stop)?;
     let clock = Instant::now();
     let mut master = Master::new(system, loaded, settings)?;
     let recorded = master.recorded(system, record)?;
@@ -1305,7 +1340,7 @@ mod tests {
         assert!(Settings::for_system(&system).unwrap_err().contains("unknown algorithm 'magic'"));
         system.settings.insert("algorithm".into(), "gs".into());
         system.settings.insert("step".into(), "-1".into());
-        assert!(Settings::for_system(&system).unwrap_err().contains("macro step must be positive"));
+        assert!(Settings::for_system(&system).unwrap_err().contains("the macro step must be a positive finite number"));
     }
 
     /// The real-time factor is wall time over simulated time (the recorded rows' span); a run
@@ -1359,7 +1394,43 @@ mod tests {
             assert!(with(&[("relaxation", r)]).unwrap_err().contains("relaxation"), "{r}");
         }
         for h in ["0", "inf", "NaN"] {
-            assert!(with(&[("step", h)]).unwrap_err().contains("macro step must be positive"), "{h}");
+            assert!(with(&[("step", h)]).unwrap_err().contains("the macro step must be a positive finite number"), "{h}");
         }
+        // Issue 20: every number means something or is refused by name (a NaN step tolerance
+        // ran 10 s in 14 steps, a NaN output interval recorded every step).
+        for (key, bad, named) in [
+            ("step_tolerance", "NaN", "the step tolerance"),
+            ("step_tolerance", "0", "the step tolerance"),
+            ("output_interval", "NaN", "the output interval"),
+            ("output_interval", "-1", "the output interval"),
+            ("tolerance", "inf", "the coupling tolerance"),
+            ("min_step", "0", "the minimum macro step"),
+            ("max_step", "1e-10", "the maximum macro step 0.0000000001 must not be below the minimum"),
+            ("max_step", "NaN", "the maximum macro step NaN"),
+            ("max_iterations", "0", "at least 1 iteration"),
+        ] {
+            let refused = with(&[(key, bad)]).unwrap_err();
+            assert!(refused.contains(named), "{key} = {bad}: {refused}");
+        }
+        assert!(with(&[("max_step", "inf"), ("step_tolerance", "1e-6"), ("output_interval", "1e-9")]).is_ok());
+    }
+
+    /// Issue 20: a span and step that cannot make a run are refused before any FMU is touched
+    /// (`--step 1e300` made 0 steps and exited 0; a step below the clock's resolution never ends).
+    #[test]
+    fn a_step_longer_than_the_run_or_below_the_clocks_resolution_is_refused() {
+        let s = |step: f64| Settings { step, ..Settings::default() };
+        assert!(check_span(&s(1.0), 0.0, 1.0).is_ok());
+        assert!(check_span(&s(1.0 + 1e-9), 0.0, 1.0).unwrap_err().contains("longer than the run"));
+        assert!(check_span(&s(1e300), 0.0, 10.0).unwrap_err().contains("longer than the run, 10 s"));
+        assert!(check_span(&s(1e-3), 0.0, f64::INFINITY).unwrap_err().contains("must be finite"));
+        assert!(check_span(&s(1e-3), f64::NAN, 1.0).unwrap_err().contains("must be finite"));
+        assert!(check_span(&s(1e-3), 1.0, 1.0).unwrap_err().contains("must be after"));
+        // At t = 1e6 s the clock resolves 1e-6 s: 2e-6 runs, 1e-6 is refused.
+        assert!(check_span(&s(2e-6), 1e6, 1e6 + 1.0).is_ok());
+        assert!(check_span(&s(1e-6), 1e6, 1e6 + 1.0).unwrap_err().contains("below the clock's resolution"));
+        // With a variable step, the minimum step is what must resolve.
+        let variable = Settings { step: 1e-3, step_tolerance: Some(1e-6), min_step: 1e-7, ..Settings::default() };
+        assert!(check_span(&variable, 1e6, 1e6 + 1.0).unwrap_err().contains("a macro step of 0.0000001 s"));
     }
 }
