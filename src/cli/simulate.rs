@@ -3,6 +3,7 @@
 
 use super::DEFAULT_SYSTEM;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use tribodyn::master::{plot, record};
 
 /// The system and the overrides of its master settings, the outputs to write.
@@ -53,6 +54,19 @@ pub struct Args {
     pub report: Option<PathBuf>,
 }
 
+/// Raised by SIGINT or SIGTERM (and SIGHUP): the run in progress ends after its step and
+/// writes what it has. A second signal while it finishes changes nothing.
+fn interrupt_flag() -> &'static AtomicBool {
+    static FLAG: AtomicBool = AtomicBool::new(false);
+    static HANDLER: std::sync::Once = std::sync::Once::new();
+    HANDLER.call_once(|| {
+        if let Err(e) = ctrlc::set_handler(|| FLAG.store(true, Ordering::Relaxed)) {
+            eprintln!("tribodyn: no handler for SIGINT and SIGTERM ({e}): an interrupted run writes nothing");
+        }
+    });
+    &FLAG
+}
+
 pub fn run(a: Args) -> Result<(), String> {
     let Args { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot: plot_path, report: report_dir } = a;
     let (output, record, plot_path, report_dir) = (output.as_path(), record.as_slice(), plot_path.as_deref(), report_dir.as_deref());
@@ -95,9 +109,16 @@ pub fn run(a: Args) -> Result<(), String> {
     let start = start_time.or(experiment.map(|e| e.start_time)).unwrap_or(0.0);
     let stop = stop_time.or(experiment.map(|e| e.stop_time)).ok_or("no stop time: give --stop-time")?;
     let loaded = Loaded::load(&system)?;
-    let run = cosim::simulate(&system, &loaded, &settings, start, stop, record)?;
+    // The rows go to the CSV as they are made; memory keeps them only for a plot or a report.
+    let columns = cosim::columns(&system, &loaded, record)?;
+    let names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
+    let mut csv = record::CsvStream::create(output, &names)?;
+    let mut on_row = |row: &[f64]| csv.row(row);
+    let keep_rows = plot_path.is_some() || report_dir.is_some() || bundled;
+    let sink = cosim::Output { on_row: Some(&mut on_row), keep_rows, interrupt: Some(interrupt_flag()) };
+    let run = cosim::simulate_into(&system, &loaded, &settings, start, stop, record, sink)?;
+    csv.finish()?;
     let columns: Vec<&str> = run.columns.iter().map(|c| c.as_str()).collect();
-    record::write_csv(output, &columns, &run.rows)?;
     if let Some(p) = plot_path {
         let series: Vec<plot::Series> = (1..columns.len())
             .map(|i| plot::Series { label: columns[i], points: run.rows.iter().map(|r| (r[0], r[i])).collect() })

@@ -405,14 +405,97 @@ fn check_span(settings: &Settings, start: f64, stop: f64) -> Result<(), String> 
     Ok(())
 }
 
+/// Where a run's rows go besides [`Run::rows`], and what may end it early.
+pub struct Output<'a> {
+    /// Each row as it is made (a CSV written as the run goes); its error stops the run.
+    pub on_row: Option<&'a mut dyn FnMut(&[f64]) -> Result<(), String>>,
+    /// Keep every row in `Run::rows`; otherwise only the first and the latest (bounded memory
+    /// for any stop time, the rows being in `on_row`'s file).
+    pub keep_rows: bool,
+    /// Raised from elsewhere (a SIGINT or SIGTERM handler): the run ends after the macro step
+    /// in progress, its last point recorded, and says where in `Run::stopped`.
+    pub interrupt: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+impl Output<'_> {
+    /// Every row in memory, nothing else: what a library caller or a test wants.
+    pub fn in_memory() -> Self {
+        Output { on_row: None, keep_rows: true, interrupt: None }
+    }
+
+    fn emit(&mut self, run: &mut Run, row: Vec<f64>) -> Result<(), String> {
+        if let Some(on_row) = self.on_row.as_mut() {
+            on_row(&row)?;
+        }
+        if !self.keep_rows && run.rows.len() == 2 {
+            run.rows[1] = row;
+        } else {
+            run.rows.push(row);
+        }
+        Ok(())
+    }
+
+    fn interrupted(&self) -> bool {
+        self.interrupt.is_some_and(|flag| flag.load(std::sync::atomic::Ordering::Relaxed))
+    }
+}
+
+/// The recorded variables ("component.variable"; every Real output of every component when
+/// `record` is empty), with their component's index and value reference.
+fn recorded(system: &System, loaded: &Loaded, record: &[String]) -> Result<Vec<(String, usize, u32)>, String> {
+    let description = |i: usize| &loaded.fmus[i].description;
+    let mut out = Vec::new();
+    if record.is_empty() {
+        for (i, c) in system.components.iter().enumerate() {
+            for v in description(i).variables.iter().filter(|v| v.causality == "output" && v.type_name == "Real") {
+                out.push((format!("{}.{}", c.name, v.name), i, v.value_reference));
+            }
+        }
+    } else {
+        for name in record {
+            let (component, variable) = name
+                .split_once('.')
+                .ok_or_else(|| format!("recorded variable '{name}' is not component.variable"))?;
+            let i = system
+                .components
+                .iter()
+                .position(|c| c.name == component)
+                .ok_or_else(|| format!("recorded variable '{name}': no component '{component}'"))?;
+            let vr = description(i).variable(variable)?.value_reference;
+            out.push((name.clone(), i, vr));
+        }
+    }
+    Ok(out)
+}
+
+/// The columns of a run's rows: time, then the recorded variables.
+pub fn columns(system: &System, loaded: &Loaded, record: &[String]) -> Result<Vec<String>, String> {
+    Ok(std::iter::once("time".to_string()).chain(recorded(system, loaded, record)?.into_iter().map(|r| r.0)).collect())
+}
+
+/// An interrupted run ends at `t` with its point recorded (when the output interval had not
+/// made it a row) and says so.
+fn interrupt(run: &mut Run, output: &mut Output, master: &mut Master, recorded: &[(String, usize, u32)], t: f64) -> Result<(), String> {
+    if run.rows.last().is_none_or(|r| r[0] < t) {
+        output.emit(run, master.sample(t, recorded)?)?;
+    }
+    run.stopped = Some(format!("interrupted at t = {t} s"));
+    Ok(())
+}
+
 /// Simulates `system` from `start` to `stop`, recording `record` ("component.variable"; empty:
 /// every output of every component) at every macro step.
 pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f64, stop: f64, record: &[String]) -> Result<Run, String> {
+    simulate_into(system, loaded, settings, start, stop, record, Output::in_memory())
+}
+
+/// [`simulate`] with the rows also handed to `output` as they are made.
+pub fn simulate_into(system: &System, loaded: &Loaded, settings: &Settings, start: f64, stop: f64, record: &[String], mut output: Output) -> Result<Run, String> {
     settings.validate()?;
     check_span(settings, start, stop)?;
     let clock = Instant::now();
     let mut master = Master::new(system, loaded, settings)?;
-    let recorded = master.recorded(system, record)?;
+    let recorded = recorded(system, loaded, record)?;
     let algebraic_loops = algebraic_loops(system, &master);
     master.initialize(start)?;
     let mut run = Run {
@@ -420,7 +503,7 @@ pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f6
         algebraic_loops,
         ..Run::default()
     };
-    run.rows.push(master.sample(start, &recorded)?);
+    output.emit(&mut run, master.sample(start, &recorded)?)?;
 
     // Start-up: the first steps are short so the extrapolation has a history of the right order
     // (H/4, H/4, H/2 for order 2; H/2, H/2 for order 1).
@@ -470,9 +553,13 @@ pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f6
             }
             run.macro_steps += 1;
             if due(t, &mut next_row) {
-                run.rows.push(master.sample(t, &recorded)?);
+                output.emit(&mut run, master.sample(t, &recorded)?)?;
             }
             show(t);
+            if output.interrupted() {
+                interrupt(&mut run, &mut output, &mut master, &recorded, t)?;
+                break;
+            }
         }
         progress.finish_and_clear();
         run.wall_seconds = clock.elapsed().as_secs_f64();
@@ -496,7 +583,11 @@ pub fn simulate(system: &System, loaded: &Loaded, settings: &Settings, start: f6
         }
         run.macro_steps += 1;
         if due(t, &mut next_row) {
-            run.rows.push(master.sample(t, &recorded)?);
+            output.emit(&mut run, master.sample(t, &recorded)?)?;
+        }
+        if output.interrupted() {
+            interrupt(&mut run, &mut output, &mut master, &recorded, t)?;
+            break;
         }
         if run.macro_steps.is_multiple_of(256) {
             show(t);
@@ -563,31 +654,6 @@ impl<'a> Master<'a> {
         let window_end = vec![f64::NAN; slaves.len()];
         let directional = system.components.iter().map(|c| settings.directional.contains(&c.name)).collect();
         Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), order, directional, sensitivity: None })
-    }
-
-    fn recorded(&self, system: &System, record: &[String]) -> Result<Vec<(String, usize, u32)>, String> {
-        let mut out = Vec::new();
-        if record.is_empty() {
-            for (i, c) in system.components.iter().enumerate() {
-                for v in self.slaves[i].description().variables.iter().filter(|v| v.causality == "output" && v.type_name == "Real") {
-                    out.push((format!("{}.{}", c.name, v.name), i, v.value_reference));
-                }
-            }
-        } else {
-            for name in record {
-                let (component, variable) = name
-                    .split_once('.')
-                    .ok_or_else(|| format!("recorded variable '{name}' is not component.variable"))?;
-                let i = system
-                    .components
-                    .iter()
-                    .position(|c| c.name == component)
-                    .ok_or_else(|| format!("recorded variable '{name}': no component '{component}'"))?;
-                let vr = self.slaves[i].description().variable(variable)?.value_reference;
-                out.push((name.clone(), i, vr));
-            }
-        }
-        Ok(out)
     }
 
     fn component_seconds(&self) -> Vec<(String, f64)> {

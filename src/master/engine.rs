@@ -345,7 +345,7 @@ pub fn write(report: &Report, system: &System, loaded: &Loaded, run: &Run, out: 
     let breakdown: Vec<(String, f64)> = report.conjunctions.iter().map(|c| (c.name.clone(), c.fmep / 1e3)).collect();
     plot::labelled_bars(&out.join("friction_breakdown.png"), &title("friction mean effective pressure by conjunction"), "FMEP (kPa)", &breakdown)?;
     let summary = report.summary();
-    std::fs::write(out.join("summary.txt"), &summary).map_err(|e| format!("{}: {e}", out.join("summary.txt").display()))?;
+    record::write_text(&out.join("summary.txt"), &summary)?;
     let columns: Vec<&str> = run.columns.iter().map(|s| s.as_str()).collect();
     record::write_csv(&out.join(format!("{}.csv", report.system)), &columns, &run.rows)
 }

@@ -73,7 +73,8 @@ where
 {
     register_font()?;
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
+    super::record::atomically(path, |file| {
+    let root = BitMapBackend::new(file, (1000, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let xr = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
     let mut chart = ChartBuilder::on(&root)
@@ -109,6 +110,7 @@ where
             .map_err(|e| fail(&e))?;
     }
     root.present().map_err(|e| fail(&e))
+    })
 }
 
 /// A journal orbit in clearance units, with the clearance circle and its start marked.
@@ -134,7 +136,8 @@ enum Plane {
 fn plane(path: &Path, title: &str, x_label: &str, y_label: &str, extent: f64, points: &[(f64, f64)], kind: Plane) -> Result<(), String> {
     register_font()?;
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let root = BitMapBackend::new(path, (700, 700)).into_drawing_area();
+    super::record::atomically(path, |file| {
+    let root = BitMapBackend::new(file, (700, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 24))
@@ -171,13 +174,15 @@ fn plane(path: &Path, title: &str, x_label: &str, y_label: &str, extent: f64, po
         }
     }
     root.present().map_err(|e| fail(&e))
+    })
 }
 
 /// Bars at the given abscissae (a spectrum).
 pub fn bars(path: &Path, title: &str, x_label: &str, y_label: &str, bars: &[(f64, f64)]) -> Result<(), String> {
     register_font()?;
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let root = BitMapBackend::new(path, (1000, 500)).into_drawing_area();
+    super::record::atomically(path, |file| {
+    let root = BitMapBackend::new(file, (1000, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let top = bars.iter().fold(1e-12f64, |m, b| m.max(b.1)) * 1.1;
     let right = bars.iter().fold(0.0f64, |m, b| m.max(b.0)) + 0.5;
@@ -199,13 +204,15 @@ pub fn bars(path: &Path, title: &str, x_label: &str, y_label: &str, bars: &[(f64
         .draw_series(bars.iter().map(|&(x, y)| Rectangle::new([(x - 0.15, 0.0), (x + 0.15, y)], COLOURS[0].filled())))
         .map_err(|e| fail(&e))?;
     root.present().map_err(|e| fail(&e))
+    })
 }
 
 /// One bar per named item (a breakdown), with the names under the bars and the values above.
 pub fn labelled_bars(path: &Path, title: &str, y_label: &str, items: &[(String, f64)]) -> Result<(), String> {
     register_font()?;
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let root = BitMapBackend::new(path, (1000, 500)).into_drawing_area();
+    super::record::atomically(path, |file| {
+    let root = BitMapBackend::new(file, (1000, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let top = items.iter().fold(1e-12f64, |m, b| m.max(b.1)) * 1.15;
     let n = items.len().max(1);
@@ -241,4 +248,5 @@ pub fn labelled_bars(path: &Path, title: &str, y_label: &str, items: &[(String, 
         }))
         .map_err(|e| fail(&e))?;
     root.present().map_err(|e| fail(&e))
+    })
 }
