@@ -1026,6 +1026,14 @@ mod tests {
         let refused = instance.directional_derivative(&[Y], &[P], &[1.0], &mut d);
         assert!(refused.unwrap_err().contains("cannot be a known in state StepComplete"));
         assert!(instance.directional_derivative(&[P], &[U], &[1.0], &mut d).is_err(), "a parameter as an unknown");
+        // The difference step scales with the value (1e-6 of it): d√u/du to 1e-7 at u = 4 and
+        // at 1e4, where a fixed or inverse step would lose it to truncation or rounding.
+        for u in [4.0, 1e4] {
+            instance.set_real(&[U], &[u]).unwrap();
+            instance.directional_derivative(&[ROOT], &[U], &[1.0], &mut d).unwrap();
+            let exact = 0.5 / f64::sqrt(u);
+            assert!((d[0] / exact - 1.0).abs() < 1e-7, "d√u/du at u = {u}: {} against {exact}", d[0]);
+        }
     }
 
     /// A non-finite Real output is an error at fmi2GetReal and at fmi2DoStep.
