@@ -217,7 +217,7 @@
     </ScalarVariable>
     <!-- Index 34 -->
     <ScalarVariable name="max_step_angle" valueReference="33" description="Largest crank-angle increment of one internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="0.1" start="0.004363323129985824"/>
+      <Real unit="rad" displayUnit="deg" min="1e-6" max="0.1" start="0.004363323129985824"/>
     </ScalarVariable>
     <!-- Index 35 -->
     <ScalarVariable name="speed_mode" valueReference="0" description="0 prescribed constant speed, 1 speed from the torques" causality="parameter" variability="fixed" initial="exact">

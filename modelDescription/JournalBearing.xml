@@ -133,7 +133,7 @@
     </ScalarVariable>
     <!-- Index 16 -->
     <ScalarVariable name="max_film_step" valueReference="15" description="Largest implicit step of the mass-conserving film content (model 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.0001"/>
+      <Real unit="s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 17 -->
     <ScalarVariable name="model" valueReference="0" description="Film model: 0 short bearing (Ocvirk, pi-film), 1 finite-length Swift-Stieber, 2 finite-length mass-conserving (JFO)" causality="parameter" variability="fixed" initial="exact">

@@ -141,7 +141,7 @@
     </ScalarVariable>
     <!-- Index 16 -->
     <ScalarVariable name="max_film_step" valueReference="15" description="Largest implicit step of the mass-conserving film content (model 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.0001"/>
+      <Real unit="s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 17 -->
     <ScalarVariable name="model" valueReference="0" description="Film model: 0 short bearing (Ocvirk, pi-film), 1 finite-length Swift-Stieber, 2 finite-length mass-conserving (JFO)" causality="parameter" variability="fixed" initial="exact">
@@ -177,7 +177,7 @@
     </ScalarVariable>
     <!-- Index 25 -->
     <ScalarVariable name="max_step" valueReference="19" description="Largest internal integration step of the orbit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="2e-5"/>
+      <Real unit="s" min="1e-9" start="2e-5"/>
     </ScalarVariable>
     <!-- Index 26 -->
     <ScalarVariable name="load_x" valueReference="20" description="Load applied to the journal (not by the film), bush frame x" causality="input" variability="continuous">

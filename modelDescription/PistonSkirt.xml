@@ -151,7 +151,7 @@
     </ScalarVariable>
     <!-- Index 19 -->
     <ScalarVariable name="max_step" valueReference="18" description="Largest internal step of the secondary motion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="2e-5"/>
+      <Real unit="s" min="1e-9" start="2e-5"/>
     </ScalarVariable>
     <!-- Index 20 -->
     <ScalarVariable name="min_step" valueReference="19" description="Smallest internal step before the motion is declared unresolvable" causality="parameter" variability="fixed" initial="exact">

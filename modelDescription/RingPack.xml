@@ -161,7 +161,7 @@
     </ScalarVariable>
     <!-- Index 23 -->
     <ScalarVariable name="max_step" valueReference="22" description="Largest internal BDF2 step of the ring films" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="0.0" start="0.0001"/>
+      <Real unit="s" displayUnit="ms" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 24 -->
     <ScalarVariable name="initial_film" valueReference="23" description="Minimum film of every ring at the start" causality="parameter" variability="fixed" initial="exact">

@@ -65,7 +65,7 @@ pub const PARAMETERS: [Variable; 21] = [
     Variable::parameter(vr::GROOVE_WIDTH, "groove_width", 0.0).unit("rad", "deg").min(0.0).describe("Angular width of the axial groove (0: one grid column)"),
     Variable::parameter(vr::GROOVE_AXIAL_FRACTION, "groove_axial_fraction", 1.0).si("1").min(0.0).max(1.0).describe("Share of the bearing length the axial groove spans, centred"),
     Variable::parameter(vr::FEED_HOLE_DIAMETER, "feed_hole_diameter", 0.004).unit("m", "mm").min(0.0).describe("Diameter of the feed hole (supply 2)"),
-    Variable::parameter(vr::MAX_FILM_STEP, "max_film_step", 1e-4).si("s").min(0.0).describe("Largest implicit step of the mass-conserving film content (model 2)"),
+    Variable::parameter(vr::MAX_FILM_STEP, "max_film_step", 1e-4).si("s").min(1e-9).describe("Largest implicit step of the mass-conserving film content (model 2)"),
     Variable::integer_parameter(ivr::MODEL, "model", 0).min(0.0).max(2.0).describe("Film model: 0 short bearing (Ocvirk, pi-film), 1 finite-length Swift-Stieber, 2 finite-length mass-conserving (JFO)"),
     Variable::integer_parameter(ivr::N_CIRCUMFERENTIAL, "n_circumferential", DEFAULT_N_CIRCUMFERENTIAL as i32).min(8.0).describe("Circumferential grid intervals of the finite models"),
     Variable::integer_parameter(ivr::N_AXIAL, "n_axial", DEFAULT_N_AXIAL as i32).min(2.0).describe("Axial grid intervals of the finite models (even: the mid-plane symmetry is used)"),
@@ -180,7 +180,7 @@ pub const ORBIT_PARAMETERS: [Variable; 4] = [
     Variable::parameter(orbit_vr::JOURNAL_MASS, "journal_mass", 0.0).unit("kg", "g").min(0.0).describe("Mass of the journal; 0 for the quasi-static (mobility) solution"),
     Variable::parameter(orbit_vr::INITIAL_X, "initial_x", 0.0).unit("m", "um").describe("Journal centre x at the start"),
     Variable::parameter(orbit_vr::INITIAL_Y, "initial_y", 0.0).unit("m", "um").describe("Journal centre y at the start"),
-    Variable::parameter(orbit_vr::MAX_STEP, "max_step", 2e-5).si("s").min(0.0).describe("Largest internal integration step of the orbit"),
+    Variable::parameter(orbit_vr::MAX_STEP, "max_step", 2e-5).si("s").min(1e-9).describe("Largest internal integration step of the orbit"),
 ];
 
 /// The orbit integrator and the journal at rest at its initial position.

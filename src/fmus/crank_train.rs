@@ -94,7 +94,7 @@ pub const PARAMETERS: [Variable; 40] = [
     Variable::parameter(vr::MAIN_BEARING1_POSITION, "main_bearing1_position", 0.0).unit("m", "mm").describe("Axial position of main bearing 1"),
     Variable::parameter(vr::MAIN_BEARING2_POSITION, "main_bearing2_position", 0.12).unit("m", "mm").describe("Axial position of main bearing 2"),
     Variable::parameter(vr::CRANKPIN_POSITION, "crankpin_position", 0.06).unit("m", "mm").describe("Axial position of the crank pin"),
-    Variable::parameter(vr::MAX_STEP_ANGLE, "max_step_angle", 0.004363323129985824).unit("rad", "deg").min(0.0).max(0.1).describe("Largest crank-angle increment of one internal integration step"),
+    Variable::parameter(vr::MAX_STEP_ANGLE, "max_step_angle", 0.004363323129985824).unit("rad", "deg").min(1e-6).max(0.1).describe("Largest crank-angle increment of one internal integration step"),
     Variable::integer_parameter(ivr::SPEED_MODE, "speed_mode", 0).min(0.0).max(1.0).describe("0 prescribed constant speed, 1 speed from the torques"),
     Variable::integer_parameter(ivr::PRESSURE_MODEL, "pressure_model", 1).min(0.0).max(2.0).describe("0 table from resources, 1 single-zone Wiebe, 2 motored"),
     Variable::integer_parameter(ivr::HEAT_TRANSFER, "heat_transfer", 1).min(0.0).max(1.0).describe("1 Woschni heat loss to the walls, 0 adiabatic"),

@@ -83,7 +83,7 @@ const OWN: [Variable; N_OWN] = [
     Variable::parameter(vr::INITIAL_ECCENTRICITY_TOP, "initial_eccentricity_top", 0.0).unit("m", "um").describe("Skirt top edge from the liner axis at the start (at rest)"),
     Variable::parameter(vr::INITIAL_ECCENTRICITY_BOTTOM, "initial_eccentricity_bottom", 0.0).unit("m", "um").describe("Skirt bottom edge from the liner axis at the start (at rest)"),
     Variable::parameter(vr::TOLERANCE, "tolerance", 1e-8).unit("m", "um").min(0.0).describe("Local error allowed per internal step at the skirt edges (velocity: tolerance/max_step)"),
-    Variable::parameter(vr::MAX_STEP, "max_step", 2e-5).si("s").min(0.0).describe("Largest internal step of the secondary motion"),
+    Variable::parameter(vr::MAX_STEP, "max_step", 2e-5).si("s").min(1e-9).describe("Largest internal step of the secondary motion"),
     Variable::parameter(vr::MIN_STEP, "min_step", 1e-10).si("s").min(0.0).describe("Smallest internal step before the motion is declared unresolvable"),
 ];
 

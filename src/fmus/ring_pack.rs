@@ -135,7 +135,7 @@ const GLOBALS: [Variable; 37] = [
     Variable::parameter(vr::GAS_CONSTANT, "gas_constant", 287.0).si("J/(kg.K)").min(0.0).describe("gas_model 1: specific gas constant"),
     Variable::parameter(vr::GAS_GAMMA, "gas_gamma", 1.4).si("1").min(1.0).describe("gas_model 1: ratio of specific heats"),
     Variable::parameter(vr::GAS_TEMPERATURE, "gas_temperature", 400.0).unit("K", "degC").min(0.0).describe("gas_model 1: temperature of the gas between the rings (assumed)"),
-    Variable::parameter(vr::MAX_STEP, "max_step", 1e-4).unit("s", "ms").min(0.0).describe("Largest internal BDF2 step of the ring films"),
+    Variable::parameter(vr::MAX_STEP, "max_step", 1e-4).unit("s", "ms").min(1e-9).describe("Largest internal BDF2 step of the ring films"),
     Variable::parameter(vr::INITIAL_FILM, "initial_film", 3e-6).unit("m", "um").min(0.0).describe("Minimum film of every ring at the start"),
     Variable::parameter(vr::VOGEL_MU0, "vogel_mu0", 0.056e-3).unit("Pa.s", "mPa.s").min(0.0).describe("rheology 1: Vogel mu0 (SAE 20W50 of the gasoline skirt paper)"),
     Variable::parameter(vr::VOGEL_TA, "vogel_ta", 1255.5).si("K").describe("rheology 1: Vogel Ta"),

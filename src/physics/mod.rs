@@ -25,6 +25,24 @@ pub fn substeps(span: f64, max_step: f64) -> usize {
     ((span / max_step) * (1.0 - 1e-9)).ceil().max(1.0) as usize
 }
 
+/// The most equal internal steps one call may take (issue 20: a step of 1e300 s, or a
+/// max_step of 1e-300 s, ran for ever). 1e5 of the costliest, the ring pack's three films,
+/// take about a second here (`scripts/bench`: `ring_step_us`).
+pub const MAX_SUBSTEPS: usize = 100_000;
+
+/// [`substeps`], refused with the reason when it would exceed [`MAX_SUBSTEPS`] (a step to
+/// take shorter: the FMUs discard it).
+pub fn bounded_substeps(span: f64, max_step: f64) -> Result<usize, String> {
+    let needed = (span / max_step) * (1.0 - 1e-9);
+    if needed <= MAX_SUBSTEPS as f64 {
+        Ok(substeps(span, max_step))
+    } else {
+        Err(format!(
+            "a step of {span:e} needs {needed:.3e} internal steps of at most {max_step:e}, more than the {MAX_SUBSTEPS} one step may take: take a shorter step"
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -39,5 +57,17 @@ mod tests {
         let t = f64::from_bits(2e-5f64.to_bits() + 1);
         assert!((t / 2e-5).ceil() == 2.0);
         assert_eq!(super::substeps(t, 2e-5), 1);
+    }
+
+    /// The cap is inclusive and refuses what lies beyond it, a NaN count too (0 / 0).
+    #[test]
+    fn bounded_substeps_refuse_more_than_the_cap() {
+        use super::{bounded_substeps, MAX_SUBSTEPS};
+        assert_eq!(bounded_substeps(1.0, 1.0 / MAX_SUBSTEPS as f64), Ok(MAX_SUBSTEPS));
+        assert_eq!(bounded_substeps(1e-3, 1e-4), Ok(10));
+        for (span, max_step) in [(1.0, 0.5 / MAX_SUBSTEPS as f64), (1e300, 1e-4), (1e-3, 1e-300), (0.0, 0.0), (1.0, 0.0)] {
+            let refused = bounded_substeps(span, max_step).unwrap_err();
+            assert!(refused.contains("more than the 100000 one step may take"), "{span} / {max_step}: {refused}");
+        }
     }
 }

@@ -281,6 +281,7 @@ impl Model for CrankTrainModel {
 
     fn do_step(&mut self, v: &mut Values, time: f64, step: f64) -> Result<(), ModelError> {
         let f = feedback(v);
+        self.train.check_rotation_steps(&self.state, step).map_err(|e| ModelError::Discard(format!("at t = {time}: {e}")))?;
         if self.train.film_steps(&f, step) >= MAX_FILM_STEPS {
             return Err(ModelError::Discard(format!(
                 "at t = {time}: the main-bearing coefficients (stiffness/damping inputs) need {MAX_FILM_STEPS} or more internal steps over a step of {step} s; take a shorter step"

@@ -106,6 +106,10 @@ impl Model for JournalBearing {
     /// The inputs are held over the step; only the mass-conserving film has a history to carry.
     fn do_step(&mut self, values: &mut Values, _time: f64, step: f64) -> Result<(), ModelError> {
         let k = kinematics(values);
+        if self.film.carries_state() {
+            // More film steps than one call may take: a step to retry shorter.
+            BearingFilm::film_steps(step, self.max_film_step).map_err(ModelError::Discard)?;
+        }
         let s = self.film.advance(&k, step, self.max_film_step)?;
         write_outputs(values, &s, &k);
         Ok(())

@@ -40,7 +40,7 @@ impl BearingFilm {
                 b.evaluate(k)
             }
             BearingFilm::Finite(b) => {
-                let n = crate::physics::substeps(dt, max_step);
+                let n = Self::film_steps(dt, max_step)?;
                 let h = dt / n as f64;
                 for step in 0..n {
                     b.linearise = step + 1 == n;
@@ -53,6 +53,17 @@ impl BearingFilm {
                 unreachable!("n ≥ 1")
             }
         }
+    }
+
+    /// The implicit steps `advance` takes over dt for a film that carries its content (the
+    /// mass-conserving model; the others take none), refused past the cap of one call.
+    pub fn film_steps(dt: f64, max_step: f64) -> Result<usize, String> {
+        crate::physics::bounded_substeps(dt, max_step)
+    }
+
+    /// Does the film carry a state of its own from step to step (the mass-conserving model)?
+    pub fn carries_state(&self) -> bool {
+        matches!(self, BearingFilm::Finite(b) if b.model() != finite::Cavitation::SwiftStieber)
     }
 
     /// Starts the mass-conserving film content at its steady state for these kinematics.

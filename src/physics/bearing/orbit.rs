@@ -148,7 +148,7 @@ impl Orbit {
     /// `max_step`, equal over dt. A mobility step may be cut shorter (`mobility_step`); the rest
     /// of dt is then divided afresh, and more than `MAX_CUT_STEPS` cut steps fail the call.
     pub fn advance(&self, film: &mut dyn Film, j: &mut Journal, d: &Drive, dt: f64) -> Result<BearingState, String> {
-        let n = crate::physics::substeps(dt, self.max_step);
+        let n = crate::physics::bounded_substeps(dt, self.max_step)?;
         let even = dt / n as f64;
         if self.mass > 0.0 {
             let mut last = None;
@@ -162,7 +162,7 @@ impl Orbit {
         let (mut t, mut cuts, mut last) = (0.0, 0, None);
         while last.is_none() || t < dt * (1.0 - 1e-12) {
             // Until a step is cut, the even steps of dt (as without the cut, to the bit).
-            let h = if cuts == 0 { even } else { (dt - t) / crate::physics::substeps(dt - t, self.max_step) as f64 };
+            let h = if cuts == 0 { even } else { (dt - t) / crate::physics::bounded_substeps(dt - t, self.max_step)? as f64 };
             let (s, taken) = self.mobility_step(film, j, &d.at(t), h)?;
             film.commit(&kinematics(j, d), taken)?;
             t += taken;

@@ -399,8 +399,16 @@ impl CrankTrain {
     /// The rotation steps `advance` takes over dt from s: at most `max_step_angle` each, at the
     /// larger of the speed and the reference speed.
     fn rotation_steps(&self, s: &CrankState, dt: f64) -> usize {
-        let speed = s.speed.abs().max(self.reference_speed.abs()).max(1.0);
-        crate::physics::substeps(speed * dt, self.max_step_angle)
+        crate::physics::substeps(self.rotation_angle(s, dt), self.max_step_angle)
+    }
+
+    /// Refuses a step whose rotation steps (`advance`) would exceed the cap of one call.
+    pub fn check_rotation_steps(&self, s: &CrankState, dt: f64) -> Result<(), String> {
+        crate::physics::bounded_substeps(self.rotation_angle(s, dt), self.max_step_angle).map(|_| ())
+    }
+
+    fn rotation_angle(&self, s: &CrankState, dt: f64) -> f64 {
+        s.speed.abs().max(self.reference_speed.abs()).max(1.0) * dt
     }
 
     /// The rotor of `from` over h in `steps` Runge–Kutta steps into `to`, driven by the quadratic

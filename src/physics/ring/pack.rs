@@ -277,7 +277,7 @@ impl RingPack {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(format!("ring pack step must be finite and > 0, got {dt}"));
         }
-        let substeps = crate::physics::substeps(dt, self.max_step);
+        let substeps = crate::physics::bounded_substeps(dt, self.max_step)?;
         let h = dt / substeps as f64;
         let mut last = vec![FilmSolution::default(); self.rings.len()];
         let mut interring = Vec::new();

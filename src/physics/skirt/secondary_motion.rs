@@ -199,6 +199,11 @@ pub struct SecondaryOutputs {
     pub liner_displacement: f64,
 }
 
+/// The most film solutions one `advance` may take (issue 20: a step started far outside the
+/// clearance ran for 12–52 s): about a second of the E6 skirt's 27 × 47 film, whose solution
+/// takes some 55 µs here (`scripts/bench`: `skirt_solve_us`).
+pub const MAX_FILM_EVALUATIONS: usize = 20_000;
+
 /// Statistics of one `advance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepReport {
@@ -655,6 +660,10 @@ impl SecondaryMotion {
             return Err(format!("the step must be finite and >= 0, got {dt}"));
         }
         let cfg = &self.integration;
+        if !cfg.fixed {
+            // The steps of dt at max_step alone must fit one call's work.
+            crate::physics::bounded_substeps(dt, cfg.max_step)?;
+        }
         let mut report = StepReport::default();
         let count = &mut report.film_evaluations;
         let mut x = Vector3::from(state.position);
@@ -724,6 +733,12 @@ impl SecondaryMotion {
             }
             if h < cfg.min_step {
                 return Err(format!("the secondary motion needs steps below min_step = {} s", cfg.min_step));
+            }
+            if *count > MAX_FILM_EVALUATIONS {
+                return Err(format!(
+                    "the secondary motion took {} film solutions ({} steps accepted, {} rejected) and reached {:.3e} of {dt:e} s: more than the {MAX_FILM_EVALUATIONS} one step may take",
+                    *count, report.accepted, report.rejected, t
+                ));
             }
         }
         let loads = match solved {
