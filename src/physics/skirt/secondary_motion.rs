@@ -907,6 +907,34 @@ pub(crate) mod tests {
         SecondaryMotion { piston, liner: Liner::default(), integration: Integration { tolerance: 1.0, max_step: h, min_step: 1e-12, fixed: true } }
     }
 
+    /// A film whose force jumps at every solution (a noise of ±1 MN from a counter): no step
+    /// passes the error test, and with no minimum step the retries would go on for ever.
+    #[derive(Clone)]
+    struct Noise(u64);
+
+    impl SkirtFilmModel for Noise {
+        fn loads(&mut self, _: &SkirtPosition, _: &SkirtOperating) -> Result<SkirtLoads, String> {
+            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let force = 1e6 * ((self.0 >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+            Ok(SkirtLoads { force, hydrodynamic_force: force, ..SkirtLoads::default() })
+        }
+    }
+
+    /// Issue 20: a step the motion cannot resolve stops at the cap of film solutions, with the
+    /// reason, however small the minimum step; a step beyond 1e5 max steps is refused before
+    /// any solution.
+    #[test]
+    fn an_unresolvable_step_stops_at_the_cap_of_film_solutions() {
+        let m = SecondaryMotion { integration: Integration { tolerance: 1e-12, max_step: 1e-4, min_step: 0.0, fixed: false }, ..motion(piston(), 1e-12, 1e-4) };
+        let mut s = m.state_at(0.0, 0.0);
+        let refused = m.advance(&mut Noise(1), &mut s, &primary(30e5, 0.1, 0.0), 1e-3).unwrap_err();
+        assert!(refused.contains("film solutions") && refused.contains("more than the 20000 one step may take"), "{refused}");
+        let solutions: usize = refused.split(" film solutions").next().unwrap().rsplit(' ').next().unwrap().parse().unwrap();
+        assert!((MAX_FILM_EVALUATIONS..MAX_FILM_EVALUATIONS + 20).contains(&solutions), "{refused}");
+        let refused = m.advance(&mut Noise(1), &mut s, &primary(30e5, 0.1, 0.0), 1e300).unwrap_err();
+        assert!(refused.contains("one step may take"), "{refused}");
+    }
+
     /// Quasi-static equilibrium with the spring pads, written independently: the pads carry
     /// F_s = −k(e_t + e_b), M_s = −k(a e_t − b e_b); at rest F_s + S = 0 with S = −tan φ F_ax
     /// the rod's lateral force, and M_s + M_ext = 0 — a 2×2 linear system, solved by Cramer.
