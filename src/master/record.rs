@@ -17,9 +17,10 @@ fn temporary_name(path: &Path) -> PathBuf {
 }
 
 fn create_parent(path: &Path) -> Result<(), String> {
+    // A bare file name's parent is "", which create_dir_all takes as done.
     match path.parent() {
-        Some(dir) if !dir.as_os_str().is_empty() => std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display())),
-        _ => Ok(()),
+        Some(dir) => std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display())),
+        None => Ok(()),
     }
 }
 
@@ -130,6 +131,11 @@ mod tests {
         stream.finish().unwrap();
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "\"time\",\"x\"\n0.5,2.2250738585072014e-308\n");
         assert!(leftovers(&dir).is_empty());
+        // A text file, into a folder made for it.
+        let summary = dir.join("report").join("summary.txt");
+        write_text(&summary, "E6: 4 cycles\n").unwrap();
+        assert_eq!(std::fs::read_to_string(&summary).unwrap(), "E6: 4 cycles\n");
+        assert!(leftovers(&dir.join("report")).is_empty());
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
