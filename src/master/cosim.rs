@@ -355,8 +355,30 @@ impl Loaded {
             .iter()
             .map(|c| Fmu::load(&c.source).map_err(|e| format!("component '{}': {e}", c.name)))
             .collect::<Result<Vec<_>, _>>()?;
+        check_connectors(system, &fmus)?;
         Ok(Loaded { fmus })
     }
+}
+
+/// Every connector the system declares is a variable of its component's FMU, of the same
+/// causality where the kind names one (SSP 1.0 section 5.3.3: a connector maps to the FMU's
+/// variable of that name). A misspelt or stale connector is an error, not a silent no-op.
+fn check_connectors(system: &System, fmus: &[Fmu]) -> Result<(), String> {
+    for d in &system.connectors {
+        let Some(i) = system.components.iter().position(|c| c.name == d.component) else { continue };
+        let description = &fmus[i].description;
+        let v = description.variables.iter().find(|v| v.name == d.connector).ok_or_else(|| {
+            format!("component '{}': the system declares connector '{}', which its FMU ({}) does not have", d.component, d.connector, description.model_identifier)
+        })?;
+        let matches = match d.kind.as_str() {
+            "input" | "output" | "parameter" | "calculatedParameter" => v.causality == d.kind,
+            _ => true,
+        };
+        if !matches {
+            return Err(format!("component '{}': connector '{}' is declared {} but its FMU's variable is {}", d.component, d.connector, d.kind, v.causality));
+        }
+    }
+    Ok(())
 }
 
 struct Master<'a> {

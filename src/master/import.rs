@@ -167,7 +167,8 @@ impl Fmu {
         let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let directory = std::env::temp_dir().join(format!("tribodyn-fmu-{}-{n}", std::process::id()));
         let unpacked = archive.extract(&directory).map_err(|e| format!("{}: {e}", path.display()));
-        let loaded = unpacked.and_then(|()| Self::load_unpacked(&directory));
+        // Errors name the .fmu, not the folder it was unpacked into.
+        let loaded = unpacked.and_then(|()| Self::load_unpacked(&directory).map_err(|e| format!("{}: {}", path.display(), e.replace(&format!("{}/", directory.display()), ""))));
         match loaded {
             Ok((description, binding)) => Ok(Fmu { description, directory, binding }),
             Err(e) => {
@@ -179,9 +180,13 @@ impl Fmu {
 
     fn load_unpacked(dir: &Path) -> Result<(Description, Fmi2Binding), String> {
         let xml_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+        let xml = std::fs::read_to_string(&xml_path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => "the archive has no modelDescription.xml".to_string(),
+            _ => format!("{}: {e}", xml_path.display()),
+        })?;
         let description = Description::parse(&xml)?;
         let lib = dir.join("binaries/linux64").join(format!("{}.so", description.model_identifier));
+        check_shared_library(&lib)?;
         let binding = unsafe { Fmi2Binding::new(&lib) }.map_err(|e| format!("{}: {e}", lib.display()))?;
         // Calling a function the binary lacks would panic inside the binding: refuse it here.
         let b = &binding;
@@ -245,11 +250,38 @@ impl Drop for Fmu {
     }
 }
 
-fn check(status: sys::fmi2Status, what: &str) -> Result<(), String> {
-    match status {
-        sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning => Ok(()),
-        s => Err(format!("{what} returned status {s}")),
+/// A binary that cannot be a whole ELF64 shared library is refused by name before dlopen maps
+/// it: a file cut short makes the loader touch pages past its end (SIGBUS, no message). The
+/// header must be ELF64 little-endian x86-64 ET_DYN, and every program header's file range
+/// and the section header table must lie within the file (ELF-64 Object File Format 1.5,
+/// sections 2 and 3).
+pub fn check_shared_library(path: &Path) -> Result<(), String> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let bytes = std::fs::read(path).map_err(|e| format!("binaries/linux64/{name}: {e}"))?;
+    let fail = |why: &str| Err(format!("binaries/linux64/{name} is not a loadable linux64 shared library: {why}"));
+    let u16_at = |at: usize| bytes.get(at..at + 2).map(|b| u16::from_le_bytes([b[0], b[1]]) as u64);
+    let u64_at = |at: usize| bytes.get(at..at + 8).map(|b| u64::from_le_bytes(b.try_into().expect("8 bytes")));
+    if bytes.len() < 64 || &bytes[..4] != b"\x7fELF" {
+        return fail("no ELF header");
     }
+    if bytes[4] != 2 || bytes[5] != 1 || u16_at(16) != Some(3) || u16_at(18) != Some(62) {
+        return fail("not a 64-bit little-endian x86-64 shared object");
+    }
+    let size = bytes.len() as u64;
+    let (phoff, phentsize, phnum) = (u64_at(32).unwrap_or(0), u16_at(54).unwrap_or(0), u16_at(56).unwrap_or(0));
+    let (shoff, shentsize, shnum) = (u64_at(40).unwrap_or(0), u16_at(58).unwrap_or(0), u16_at(60).unwrap_or(0));
+    let within = |offset: u64, length: u64| offset.checked_add(length).is_some_and(|end| end <= size);
+    if !within(phoff, phentsize * phnum) || !within(shoff, shentsize * shnum) {
+        return fail(&format!("its headers reach past its {size} bytes (cut short?)"));
+    }
+    for k in 0..phnum {
+        let at = (phoff + k * phentsize) as usize;
+        let (offset, file_size) = (u64_at(at + 8).unwrap_or(u64::MAX), u64_at(at + 32).unwrap_or(u64::MAX));
+        if !within(offset, file_size) {
+            return fail(&format!("segment {k} ends at byte {} of {size} (cut short?)", offset.saturating_add(file_size)));
+        }
+    }
+    Ok(())
 }
 
 /// One co-simulation instance of an imported FMU. FMU messages go to the `log` facade.
@@ -262,9 +294,31 @@ pub struct Slave<'a> {
     /// measured (directional and input derivatives and Integer or String sets are not counted).
     busy: std::time::Duration,
     timed: bool,
+    /// Initialization has ended: the instance steps (or has stepped) and may be terminated.
+    initialized: bool,
+    /// A call returned fmi2Error or fmi2Fatal: the instance may only be freed (FMI 2.0
+    /// section 4.2.4: no fmi2Terminate from the error states).
+    failed: bool,
+}
+
+/// The name of an fmi2Status, for messages.
+fn status_name(status: sys::fmi2Status) -> &'static str {
+    ["fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending"].get(status as usize).copied().unwrap_or("unknown")
 }
 
 impl<'a> Slave<'a> {
+    /// A call's status as a result naming the component and the call; an error or fatal
+    /// status is remembered (the instance is then only freed).
+    fn check(&mut self, status: sys::fmi2Status, what: &str) -> Result<(), String> {
+        match status {
+            sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning => Ok(()),
+            s => {
+                self.failed |= s == sys::fmi2Status_fmi2Error || s == sys::fmi2Status_fmi2Fatal;
+                Err(format!("component '{}': {what} returned status {s} ({})", self.instance_name, status_name(s)))
+            }
+        }
+    }
+
     pub fn instantiate(fmu: &'a Fmu, name: &str) -> Result<Slave<'a>, String> {
         let callbacks = Box::new(sys::fmi2CallbackFunctions {
             logger: Some(sys::logger::callback_logger_handler),
@@ -289,7 +343,7 @@ impl<'a> Slave<'a> {
         if component.is_null() {
             return Err(format!("{}: fmi2Instantiate failed", fmu.description.model_identifier));
         }
-        Ok(Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false })
+        Ok(Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false, initialized: false, failed: false })
     }
 
     /// Set up at `start_time` and through initialization mode, with the start values.
@@ -300,15 +354,17 @@ impl<'a> Slave<'a> {
 
     /// Sets up the experiment and enters initialization mode (to set start values before exit).
     pub fn setup(&mut self, start_time: f64) -> Result<(), String> {
-        let b = &self.fmu.binding;
-        unsafe {
-            check(b.fmi2SetupExperiment(self.component, 0, 0.0, start_time, 0, 0.0), "fmi2SetupExperiment")?;
-            check(b.fmi2EnterInitializationMode(self.component), "fmi2EnterInitializationMode")
-        }
+        let status = unsafe { self.fmu.binding.fmi2SetupExperiment(self.component, 0, 0.0, start_time, 0, 0.0) };
+        self.check(status, "fmi2SetupExperiment")?;
+        let status = unsafe { self.fmu.binding.fmi2EnterInitializationMode(self.component) };
+        self.check(status, "fmi2EnterInitializationMode")
     }
 
     pub fn exit_initialization(&mut self) -> Result<(), String> {
-        unsafe { check(self.fmu.binding.fmi2ExitInitializationMode(self.component), "fmi2ExitInitializationMode") }
+        let status = unsafe { self.fmu.binding.fmi2ExitInitializationMode(self.component) };
+        self.check(status, "fmi2ExitInitializationMode")?;
+        self.initialized = true;
+        Ok(())
     }
 
     /// Wall time spent inside this instance's calls so far.
@@ -334,23 +390,20 @@ impl<'a> Slave<'a> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), values.len());
         let status = self.timed(|b, c| unsafe { b.fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) });
-        check(status, "fmi2SetReal")
+        self.check(status, "fmi2SetReal")
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
         assert_eq!(vrs.len(), values.len());
-        unsafe {
-            check(
-                self.fmu.binding.fmi2SetInteger(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()),
-                "fmi2SetInteger",
-            )
-        }
+        let status = unsafe { self.fmu.binding.fmi2SetInteger(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check(status, "fmi2SetInteger")
     }
 
     pub fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
         let text = CString::new(value).map_err(|e| e.to_string())?;
         let pointer = text.as_ptr();
-        unsafe { check(self.fmu.binding.fmi2SetString(self.component, &vr, 1, &pointer), "fmi2SetString") }
+        let status = unsafe { self.fmu.binding.fmi2SetString(self.component, &vr, 1, &pointer) };
+        self.check(status, "fmi2SetString")
     }
 
     /// Sets every parameter of an SSP parameter set by name, with the type the FMU declares.
@@ -382,32 +435,30 @@ impl<'a> Slave<'a> {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), values.len());
         let status = self.timed(|b, c| unsafe { b.fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) });
-        check(status, "fmi2GetReal")
+        self.check(status, "fmi2GetReal")
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), String> {
         let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 1) });
-        check(status, "fmi2DoStep")
+        self.check(status, "fmi2DoStep")
     }
 
     /// fmi2GetDirectionalDerivative: ∂unknowns/∂knowns · seed.
     pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
         assert_eq!(knowns.len(), seed.len());
         let mut out = vec![0.0; unknowns.len()];
-        unsafe {
-            check(
-                self.fmu.binding.fmi2GetDirectionalDerivative(
-                    self.component,
-                    unknowns.as_ptr(),
-                    unknowns.len(),
-                    knowns.as_ptr(),
-                    knowns.len(),
-                    seed.as_ptr(),
-                    out.as_mut_ptr(),
-                ),
-                "fmi2GetDirectionalDerivative",
-            )?;
-        }
+        let status = unsafe {
+            self.fmu.binding.fmi2GetDirectionalDerivative(
+                self.component,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check(status, "fmi2GetDirectionalDerivative")?;
         Ok(out)
     }
 
@@ -415,17 +466,15 @@ impl<'a> Slave<'a> {
     pub fn set_input_derivatives(&mut self, vrs: &[u32], order: i32, values: &[f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), values.len());
         let orders = vec![order; vrs.len()];
-        unsafe {
-            check(
-                self.fmu.binding.fmi2SetRealInputDerivatives(self.component, vrs.as_ptr(), vrs.len(), orders.as_ptr(), values.as_ptr()),
-                "fmi2SetRealInputDerivatives",
-            )
-        }
+        let status = unsafe { self.fmu.binding.fmi2SetRealInputDerivatives(self.component, vrs.as_ptr(), vrs.len(), orders.as_ptr(), values.as_ptr()) };
+        self.check(status, "fmi2SetRealInputDerivatives")
     }
 
     /// fmi2DoStep's raw status (the master tells Discard from Error).
     pub fn do_step_status(&mut self, time: f64, step: f64) -> sys::fmi2Status {
-        self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 0) })
+        let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 0) });
+        self.failed |= status == sys::fmi2Status_fmi2Error || status == sys::fmi2Status_fmi2Fatal;
+        status
     }
 
     /// The instance (component) name.
@@ -440,7 +489,7 @@ impl<'a> Slave<'a> {
     /// A snapshot of the instance (fmi2GetFMUstate), freed with the slave or by `free_state`.
     pub fn get_state(&mut self, state: &mut sys::fmi2FMUstate) -> Result<(), String> {
         let status = self.timed(|b, c| unsafe { b.fmi2GetFMUstate(c, state) });
-        check(status, "fmi2GetFMUstate")
+        self.check(status, "fmi2GetFMUstate")
     }
 
     /// Restores a snapshot taken by `get_state` (fmi2SetFMUstate).
@@ -449,7 +498,7 @@ impl<'a> Slave<'a> {
     #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&mut self, state: sys::fmi2FMUstate) -> Result<(), String> {
         let status = self.timed(|b, c| unsafe { b.fmi2SetFMUstate(c, state) });
-        check(status, "fmi2SetFMUstate")
+        self.check(status, "fmi2SetFMUstate")
     }
 
     pub fn free_state(&mut self, state: &mut sys::fmi2FMUstate) {
@@ -466,7 +515,11 @@ unsafe impl Send for Slave<'_> {}
 impl Drop for Slave<'_> {
     fn drop(&mut self) {
         unsafe {
-            let _ = self.fmu.binding.fmi2Terminate(self.component);
+            // fmi2Terminate only where FMI 2.0 allows it: after initialization, not after an
+            // error (stepComplete or stepFailed).
+            if self.initialized && !self.failed {
+                let _ = self.fmu.binding.fmi2Terminate(self.component);
+            }
             self.fmu.binding.fmi2FreeInstance(self.component);
         }
     }
@@ -478,4 +531,37 @@ unsafe extern "C" fn libc_calloc(n: usize, size: usize) -> *mut std::ffi::c_void
 
 unsafe extern "C" fn libc_free(p: *mut std::ffi::c_void) {
     libc::free(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_shared_library;
+
+    /// This test binary (a position-independent executable, ELF type ET_DYN like a shared
+    /// library) passes; cut anywhere past its header, or not an ELF file, it is refused by name.
+    #[test]
+    fn a_cut_or_foreign_binary_is_refused_by_name() {
+        let exe = std::env::current_exe().unwrap();
+        let bytes = std::fs::read(&exe).unwrap();
+        assert_eq!(u16::from_le_bytes([bytes[16], bytes[17]]), 3, "the test binary is not PIE");
+        let dir = std::env::temp_dir().join(format!("tribodyn-elf-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let lib = dir.join("Model.so");
+        std::fs::write(&lib, &bytes).unwrap();
+        check_shared_library(&lib).unwrap();
+        for keep in [bytes.len() / 2, bytes.len() - 1, 4096] {
+            std::fs::write(&lib, &bytes[..keep]).unwrap();
+            let refused = check_shared_library(&lib).unwrap_err();
+            assert!(refused.starts_with("binaries/linux64/Model.so is not a loadable") && refused.contains("cut short"), "{keep}: {refused}");
+        }
+        for (what, data) in [("text", b"#!/bin/sh\nexit 0\n".repeat(8)), ("empty", Vec::new())] {
+            std::fs::write(&lib, &data).unwrap();
+            assert!(check_shared_library(&lib).unwrap_err().contains("no ELF header"), "{what}");
+        }
+        let mut other = bytes.clone();
+        other[18] = 183; // e_machine AArch64
+        std::fs::write(&lib, &other).unwrap();
+        assert!(check_shared_library(&lib).unwrap_err().contains("x86-64"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

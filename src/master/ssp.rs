@@ -29,7 +29,7 @@
 
 use super::ssv::ParameterSet;
 use crate::fmi2::resource_uri::{self, PathStyle};
-use super::system::{Component, Connection, Experiment, System};
+use super::system::{Component, Connection, Declared, Experiment, System};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::name::ResolveResult;
 use quick_xml::NsReader;
@@ -463,10 +463,15 @@ impl Reader<'_> {
             None => None,
         };
 
+        let connectors = parsed
+            .iter()
+            .flat_map(|p| p.connectors.iter().map(|k| Declared { component: p.component.name.clone(), connector: k.name.clone(), kind: k.kind.clone() }))
+            .collect();
         Ok(System {
             name,
             components: parsed.into_iter().map(|p| p.component).collect(),
             connections,
+            connectors,
             default_experiment,
             settings,
             unpacked: None,

@@ -32,12 +32,23 @@ pub struct Experiment {
     pub stop_time: f64,
 }
 
+/// A connector the SSD declares on a component: its name and kind (input, output,
+/// parameter, calculatedParameter, inout), to be found in the component's FMU.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Declared {
+    pub component: String,
+    pub connector: String,
+    pub kind: String,
+}
+
 /// Not Clone: it owns the unpacked archive, removed when it is dropped.
 #[derive(Debug, Default, PartialEq)]
 pub struct System {
     pub name: String,
     pub components: Vec<Component>,
     pub connections: Vec<Connection>,
+    /// Every connector the SSD declares (checked against the FMUs when they are loaded).
+    pub connectors: Vec<Declared>,
     pub default_experiment: Option<Experiment>,
     /// The master's own settings from the SSD annotation (type "org.tribodyn.master"): key → value
     /// text, e.g. algorithm, step, extrapolation, tolerance.

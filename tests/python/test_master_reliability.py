@@ -144,3 +144,73 @@ def test_an_option_that_means_nothing_is_refused_by_name(tmp_path, option, value
                        cwd=REPO, capture_output=True, text=True, timeout=60)
     assert p.returncode != 0 and named in p.stderr, p.stderr
     assert not out.exists() and temporaries(tmp_path) == []
+
+
+def oscillator_beside(tmp_path, b_fmu_bytes=None, ssd_text=None):
+    """The bundled oscillator SSD in tmp_path, with OscillatorB.fmu replaced there (found beside
+    the SSD before target/fmu) when its bytes are given."""
+    ssd = tmp_path / "oscillator.ssd"
+    ssd.write_text(ssd_text if ssd_text is not None else SSD.read_text())
+    if b_fmu_bytes is not None:
+        (tmp_path / "OscillatorB.fmu").write_bytes(b_fmu_bytes)
+    return ssd
+
+
+def rewritten_fmu(transform):
+    """OscillatorB.fmu with each member (name, bytes) passed through transform (None drops it)."""
+    import io
+    import zipfile
+    out = io.BytesIO()
+    with zipfile.ZipFile(REPO / "target" / "fmu" / "OscillatorB.fmu") as src, zipfile.ZipFile(out, "w") as dst:
+        for info in src.infolist():
+            data = transform(info.filename, src.read(info))
+            if data is not None:
+                dst.writestr(info.filename, data)
+    return out.getvalue()
+
+
+def simulate(ssd, tmp_path, *args):
+    return subprocess.run([str(TRIBODYN), "simulate", str(ssd), "--output", str(tmp_path / "out.csv"),
+                           "--stop-time", "0.01", *args], cwd=REPO, capture_output=True, text=True, timeout=60)
+
+
+def test_a_truncated_fmu_binary_is_refused_by_name_before_it_is_loaded(tmp_path):
+    # Before: the master died of SIGBUS inside dlopen, with no message.
+    cut = rewritten_fmu(lambda name, data: data[: len(data) // 2] if name.endswith(".so") else data)
+    p = simulate(oscillator_beside(tmp_path, cut), tmp_path)
+    assert p.returncode == 1, (p.returncode, p.stderr)
+    assert "OscillatorB.fmu" in p.stderr and "binaries/linux64/OscillatorB.so" in p.stderr, p.stderr
+    assert "cut short" in p.stderr, p.stderr
+
+
+def test_an_fmu_without_a_model_description_is_named(tmp_path):
+    # Before: the error named the temporary folder it was unpacked into.
+    bare = rewritten_fmu(lambda name, data: None if name == "modelDescription.xml" else data)
+    p = simulate(oscillator_beside(tmp_path, bare), tmp_path)
+    assert p.returncode == 1 and "OscillatorB.fmu: the archive has no modelDescription.xml" in p.stderr, p.stderr
+    assert "tribodyn-fmu-" not in p.stderr, p.stderr
+
+
+@pytest.mark.parametrize("extra, named", [
+    ('<ssd:Connector name="x2_typo" kind="output"><ssc:Real unit="m"/></ssd:Connector>', "declares connector 'x2_typo'"),
+    ('<ssd:Connector name="m2" kind="input"><ssc:Real unit="kg"/></ssd:Connector>', "connector 'm2' is declared input but its FMU's variable is parameter"),
+])
+def test_a_connector_the_fmu_does_not_have_is_an_error(tmp_path, extra, named):
+    # Before: a connector declared in the SSD but absent from the FMU was accepted.
+    text = SSD.read_text()
+    b = text.index('<ssd:Component name="b"')
+    text = text[:b] + text[b:].replace("<ssd:Connectors>", "<ssd:Connectors>" + extra, 1)
+    p = simulate(oscillator_beside(tmp_path, ssd_text=text), tmp_path)
+    assert p.returncode == 1 and "component 'b'" in p.stderr and named in p.stderr, p.stderr
+
+
+def test_an_instance_in_error_is_not_terminated_and_the_error_names_it(tmp_path):
+    # Before: the master called fmi2Terminate on an instance in the error state (which FMI 2.0
+    # forbids; the FMU logged the refusal) and reported "fmi2GetReal returned status 3" without
+    # the component.
+    from conftest import oscillator_with
+    ssd = oscillator_with(tmp_path / "failing.ssd", b={"fail_after": 0.005})
+    p = simulate(ssd, tmp_path, "--step", "1e-3")
+    assert p.returncode == 1, p.stderr
+    assert "fmi2Terminate" not in p.stderr, p.stderr
+    assert "b returned status 3" in p.stderr or "component 'b'" in p.stderr, p.stderr
