@@ -175,3 +175,25 @@ fn component_times_are_within_the_wall_time() {
     let inside: f64 = run.component_seconds.iter().map(|c| c.1).sum();
     assert!(run.component_seconds.iter().all(|c| c.1 > 0.0) && inside <= run.wall_seconds, "{:?} in {} s", run.component_seconds, run.wall_seconds);
 }
+
+// A discarded step is retried as two halves from the saved states, each half again if it is
+// discarded: with b refusing steps over 0.4 ms, every 1 ms macro step is taken as four
+// quarters, and the run ends where the run at 0.25 ms ends (held inputs: the same steps, to
+// rounding). A second half started anywhere but the first half's end is refused by the FMU.
+#[test]
+fn a_discarded_step_is_retried_in_halves_from_the_saved_states() {
+    let mut system = system();
+    let b = system.components.iter_mut().find(|c| c.name == "b").unwrap();
+    b.parameters.push(("max_step".into(), tribodyn::master::ssv::ParameterValue::Real(4e-4)));
+    let loaded = Loaded::load(&system).unwrap();
+    let record = ["a.x1".to_string(), "b.x2".to_string()];
+    let retried = simulate(&system, &loaded, &settings(Algorithm::Jacobi, 0, 1e-3), 0.0, STOP, &record).unwrap();
+    let quarters = run(&settings(Algorithm::Jacobi, 0, 2.5e-4));
+    assert!(retried.stopped.is_none(), "{:?}", retried.stopped);
+    assert_eq!(retried.rejected_steps, 3 * 2000, "each of 2000 macro steps: one rejected whole and two rejected halves");
+    let (end, reference) = (retried.rows.last().unwrap(), quarters.rows.last().unwrap());
+    assert_eq!(end[0], STOP);
+    for k in 1..3 {
+        assert!((end[k] - reference[k]).abs() < 1e-12, "column {k}: {} against {}", end[k], reference[k]);
+    }
+}

@@ -1,5 +1,5 @@
 """Issue 20: bounded work in every FMU. A step no internal integration can take within one
-call's work (1e5 internal steps, or 2e4 skirt film solutions: about a second here) is
+call's work (1e5 internal steps, 2e4 skirt film solutions or a second of the skirt's wall time) is
 discarded at once with the reason, and a max step too small to mean anything is refused when
 it is set. Each case runs in its own process with a timeout, so a regression hangs no suite.
 
@@ -91,6 +91,14 @@ def test_a_step_beyond_one_calls_work_is_discarded_at_once(fmu_name, parameters)
     assert r["step"] == FMI2_DISCARD, r
     assert r["seconds"] < ANSWER_SECONDS, r
     assert any("one step may take" in m for m in r["log"]), r["log"]
+
+
+@pytest.mark.parametrize("offset", [-1e-3, -1.0])
+def test_a_skirt_started_far_outside_its_clearance_answers_within_the_cap(offset):
+    # Before: 29 s (-1 mm) and 464 s (-1 m) before the first step was discarded.
+    r = run_case("PistonSkirt", {"initial_eccentricity_top": offset}, step=1e-3)
+    assert r["step"] == FMI2_DISCARD, r
+    assert r["seconds"] < ANSWER_SECONDS, r
 
 
 @pytest.mark.parametrize("fmu_name, parameter", [

@@ -200,9 +200,15 @@ pub struct SecondaryOutputs {
 }
 
 /// The most film solutions one `advance` may take (issue 20: a step started far outside the
-/// clearance ran for 12–52 s): about a second of the E6 skirt's 27 × 47 film, whose solution
-/// takes some 55 µs here (`scripts/bench`: `skirt_solve_us`).
+/// clearance ran for 12–52 s): a deterministic bound, about a second of the E6 skirt's film
+/// (`scripts/bench`: `skirt_solve_us`, some 55 µs).
 pub const MAX_FILM_EVALUATIONS: usize = 20_000;
+
+/// The wall time after which one `advance` gives up (a safety net beside the count: a film
+/// solution away from the engines' states takes up to ~0.5 ms, and 20 000 of them took 10 s
+/// in tests/python/test_fuzz.py). An engine's step takes milliseconds, so the net decides
+/// nothing in a run that would otherwise end.
+pub const MAX_STEP_SECONDS: f64 = 1.0;
 
 /// Statistics of one `advance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -664,6 +670,7 @@ impl SecondaryMotion {
             // The steps of dt at max_step alone must fit one call's work.
             crate::physics::bounded_substeps(dt, cfg.max_step)?;
         }
+        let started = std::time::Instant::now();
         let mut report = StepReport::default();
         let count = &mut report.film_evaluations;
         let mut x = Vector3::from(state.position);
@@ -733,6 +740,13 @@ impl SecondaryMotion {
             }
             if h < cfg.min_step {
                 return Err(format!("the secondary motion needs steps below min_step = {} s", cfg.min_step));
+            }
+            let seconds = started.elapsed().as_secs_f64();
+            if seconds > MAX_STEP_SECONDS {
+                return Err(format!(
+                    "the secondary motion took {seconds:.1} s of work ({} film solutions) and reached {t:.3e} of {dt:e} s: more than the {MAX_STEP_SECONDS} s one step may take",
+                    *count
+                ));
             }
             if *count > MAX_FILM_EVALUATIONS {
                 return Err(format!(
