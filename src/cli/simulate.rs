@@ -137,6 +137,7 @@ pub fn run(a: Args) -> Result<(), String> {
         run.wall_seconds,
         run.real_time_factor()
     );
+    print!("{}", run.warning_summary());
     for cycle in &run.algebraic_loops {
         println!("  algebraic loop, solved at every communication point: {}", cycle.join(", "));
     }

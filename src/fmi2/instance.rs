@@ -485,6 +485,10 @@ impl<M: Model> Instance<M> {
         check_outputs::<M>(&self.values)?;
         self.time = time + step;
         self.outputs_stale = false;
+        if let Some(why) = self.model.as_ref().and_then(|m| m.validity(&self.values)) {
+            self.logger.log(Category::Warning, &format!("fmi2DoStep: at t = {}: {why}", self.time));
+            return Ok(Outcome::Warning);
+        }
         Ok(Outcome::Ok)
     }
 
@@ -876,6 +880,9 @@ mod tests {
             self.x += v.real(U) * step;
             self.evaluate(v, time + step)
         }
+        fn validity(&self, v: &Values) -> Option<String> {
+            (v.real(ROOT) > 100.0).then(|| format!("root = {} is past its limit 100", v.real(ROOT)))
+        }
         fn state(&self) -> Vec<f64> {
             vec![self.x]
         }
@@ -1075,6 +1082,20 @@ mod tests {
         }
         instance.do_step(0.25, 0.25).unwrap();
         assert_eq!(y(&mut instance), 2.0 + 1.0 * 2.0);
+    }
+
+    /// Issue 20: a step whose outputs leave the model's validity is answered with fmi2Warning
+    /// (the outputs kept, the step taken); inside it, with fmi2OK.
+    #[test]
+    fn a_step_outside_the_models_validity_is_a_warning() {
+        let mut instance = initializing();
+        instance.exit_initialization_mode().unwrap();
+        assert_eq!(instance.do_step(0.0, 0.5), Ok(Outcome::Ok));
+        instance.set_real(&[U], &[1e4 + 1.0]).unwrap();
+        assert_eq!(instance.do_step(0.5, 0.5), Ok(Outcome::Warning));
+        assert_eq!(instance.time(), 1.0);
+        instance.set_real(&[U], &[4.0]).unwrap();
+        assert_eq!(instance.do_step(1.0, 0.5), Ok(Outcome::Ok));
     }
 
     #[test]

@@ -64,6 +64,13 @@ pub trait Model: Clone + Send + Sized + 'static {
         }
     }
 
+    /// Where the outputs just computed leave the range in which the model holds: a message
+    /// naming the quantity, its value and the limit. The layer then answers fmi2DoStep with
+    /// fmi2Warning and logs it (issue 20: a result outside the model's validity is not OK).
+    fn validity(&self, _values: &Values) -> Option<String> {
+        None
+    }
+
     /// Exact ∂output/∂input (Real value references) at the last evaluation, where the model
     /// knows it; `None` lets the layer take a finite difference.
     fn partial_derivative(&self, _values: &Values, _unknown: ValueRef, _known: ValueRef) -> Option<f64> {

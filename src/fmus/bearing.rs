@@ -117,6 +117,18 @@ pub fn write_ports(values: &mut Values, base: u32, s: &BearingState) {
     }
 }
 
+/// The film's range of validity (issue 20): past `film_eccentricity_limit` the film force is
+/// held and the contact spring carries the journal, which the film model does not describe.
+/// `base` is the value reference of the FMU's first bearing port.
+pub fn validity(values: &Values, base: u32) -> Option<String> {
+    let port = BearingState::PORTS.iter().position(|&p| p == "eccentricity_ratio").expect("a bearing port") as u32;
+    let eccentricity = values.real(base + port);
+    let limit = values.real(vr::FILM_ECCENTRICITY_LIMIT);
+    (eccentricity > limit).then(|| {
+        format!("eccentricity_ratio = {eccentricity:.4} is past film_eccentricity_limit = {limit} (at or past contact: the contact spring carries the journal, not the film)")
+    })
+}
+
 /// The oil viscosity the parameters choose.
 pub fn viscosity(v: &Values) -> Result<f64, String> {
     let t = v.real(vr::OIL_TEMPERATURE);

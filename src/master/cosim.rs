@@ -314,6 +314,20 @@ pub struct Run {
     pub algebraic_loops: Vec<Vec<String>>,
     /// Wall time spent inside each component's calls, by instance name.
     pub component_seconds: Vec<(String, f64)>,
+    /// Components whose steps left their model's validity (fmi2Warning): name, the fmi2DoStep
+    /// calls answered so, the calls in all, the end time of the first.
+    pub warnings: Vec<(String, usize, usize, f64)>,
+}
+
+impl Run {
+    /// One line per component that warned: "main1: 412 of 1440 steps outside the model's
+    /// validity, first ending at t = …".
+    pub fn warning_summary(&self) -> String {
+        self.warnings
+            .iter()
+            .map(|(name, n, of, first)| format!("  {name}: {n} of {of} steps outside the model's validity (fmi2Warning), the first ending at t = {first} s; its log says why\n"))
+            .collect()
+    }
 }
 
 /// Where the wall time went: each component's share (inside its FMI calls), the master's rest.
@@ -586,6 +600,7 @@ pub fn simulate_into(system: &System, loaded: &Loaded, settings: &Settings, star
         progress.finish_and_clear();
         run.wall_seconds = clock.elapsed().as_secs_f64();
         run.component_seconds = master.component_seconds();
+        run.warnings = master.warnings();
         return Ok(run);
     }
     while t < stop - 1e-12 * h.max(stop.abs()) {
@@ -618,6 +633,7 @@ pub fn simulate_into(system: &System, loaded: &Loaded, settings: &Settings, star
     progress.finish_and_clear();
     run.wall_seconds = clock.elapsed().as_secs_f64();
     run.component_seconds = master.component_seconds();
+    run.warnings = master.warnings();
     Ok(run)
 }
 
@@ -676,6 +692,10 @@ impl<'a> Master<'a> {
         let window_end = vec![f64::NAN; slaves.len()];
         let directional = system.components.iter().map(|c| settings.directional.contains(&c.name)).collect();
         Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), order, directional, sensitivity: None })
+    }
+
+    fn warnings(&self) -> Vec<(String, usize, usize, f64)> {
+        self.slaves.iter().filter_map(|s| s.first_warning.map(|t| (s.name().to_string(), s.warnings, s.steps, t))).collect()
     }
 
     fn component_seconds(&self) -> Vec<(String, f64)> {

@@ -299,6 +299,12 @@ pub struct Slave<'a> {
     /// A call returned fmi2Error or fmi2Fatal: the instance may only be freed (FMI 2.0
     /// section 4.2.4: no fmi2Terminate from the error states).
     failed: bool,
+    /// Steps answered with fmi2Warning (a result outside the model's validity), and the end
+    /// time of the first.
+    pub warnings: usize,
+    pub first_warning: Option<f64>,
+    /// fmi2DoStep calls made (retries and trial steps included).
+    pub steps: usize,
 }
 
 /// The name of an fmi2Status, for messages.
@@ -343,7 +349,7 @@ impl<'a> Slave<'a> {
         if component.is_null() {
             return Err(format!("{}: fmi2Instantiate failed", fmu.description.model_identifier));
         }
-        Ok(Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false, initialized: false, failed: false })
+        Ok(Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false, initialized: false, failed: false, warnings: 0, first_warning: None, steps: 0 })
     }
 
     /// Set up at `start_time` and through initialization mode, with the start values.
@@ -440,7 +446,16 @@ impl<'a> Slave<'a> {
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), String> {
         let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 1) });
+        self.count_warning(status, time + step);
         self.check(status, "fmi2DoStep")
+    }
+
+    fn count_warning(&mut self, status: sys::fmi2Status, end: f64) {
+        self.steps += 1;
+        if status == sys::fmi2Status_fmi2Warning {
+            self.warnings += 1;
+            self.first_warning.get_or_insert(end);
+        }
     }
 
     /// fmi2GetDirectionalDerivative: ∂unknowns/∂knowns · seed.
@@ -474,6 +489,7 @@ impl<'a> Slave<'a> {
     pub fn do_step_status(&mut self, time: f64, step: f64) -> sys::fmi2Status {
         let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 0) });
         self.failed |= status == sys::fmi2Status_fmi2Error || status == sys::fmi2Status_fmi2Fatal;
+        self.count_warning(status, time + step);
         status
     }
 

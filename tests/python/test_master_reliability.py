@@ -214,3 +214,37 @@ def test_an_instance_in_error_is_not_terminated_and_the_error_names_it(tmp_path)
     assert p.returncode == 1, p.stderr
     assert "fmi2Terminate" not in p.stderr, p.stderr
     assert "b returned status 3" in p.stderr or "component 'b'" in p.stderr, p.stderr
+
+
+def e6_copy(tmp_path, main_bearing=None):
+    """The bundled E6 system in tmp_path (FMUs from target/fmu), with the main bearings' set
+    edited by `main_bearing` (a function of its text)."""
+    import shutil
+    systems = REPO / "fmu" / "systems"
+    for f in systems.glob("ricardo_e6*"):
+        shutil.copy(f, tmp_path / f.name)
+    if main_bearing:
+        ssv = tmp_path / "ricardo_e6_main_bearing.ssv"
+        ssv.write_text(main_bearing(ssv.read_text()))
+    return tmp_path / "ricardo_e6.ssd"
+
+
+def test_a_bearing_run_past_contact_is_reported_per_component(tmp_path):
+    # Before: the E6 with a main-bearing viscosity of 1e-4 Pa·s exited 0 without a word, main1's
+    # eccentricity at 1.154 (the journal inside the bush wall) and 68.8 kW of friction.
+    thin = e6_copy(tmp_path, lambda text: text.replace(
+        '<ssv:Parameter name="rheology" description="SAE 20W50 (Vogel) at oil_temperature"><ssv:Integer value="1"/></ssv:Parameter>',
+        '<ssv:Parameter name="rheology"><ssv:Integer value="0"/></ssv:Parameter>'
+        '<ssv:Parameter name="viscosity"><ssv:Real value="1e-4"/></ssv:Parameter>'))
+    assert "1e-4" in (tmp_path / "ricardo_e6_main_bearing.ssv").read_text()
+    p = subprocess.run([str(TRIBODYN), "simulate", str(thin), "--stop-time", "0.15", "--output", str(tmp_path / "thin.csv")],
+                       cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert "main1: " in p.stdout and "steps outside the model's validity" in p.stdout, p.stdout + p.stderr
+    assert "the first ending at t = " in p.stdout
+    # The E6 as bundled stays inside every model's validity.
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    q = subprocess.run([str(TRIBODYN), "simulate", str(e6_copy(plain)), "--stop-time", "0.15", "--output", str(tmp_path / "plain.csv")],
+                       cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert q.returncode == 0, q.stderr
+    assert "outside the model's validity" not in q.stdout, q.stdout

@@ -115,6 +115,10 @@ impl Model for JournalBearing {
         Ok(())
     }
 
+    fn validity(&self, values: &Values) -> Option<String> {
+        bearing::validity(values, vr::FORCE_X)
+    }
+
     fn state(&self) -> Vec<f64> {
         self.film.state()
     }

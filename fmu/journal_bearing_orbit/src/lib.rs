@@ -150,6 +150,10 @@ impl Model for JournalBearingOrbit {
     }
 
     /// The journal's position and velocity, then the film's own state (if any).
+    fn validity(&self, values: &Values) -> Option<String> {
+        bearing::validity(values, vr::FORCE_X)
+    }
+
     fn state(&self) -> Vec<f64> {
         let j = &self.journal;
         let mut s = vec![j.position[0], j.position[1], j.velocity[0], j.velocity[1]];
