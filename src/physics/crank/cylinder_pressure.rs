@@ -388,8 +388,8 @@ impl PressureModel {
     pub fn build(&self, geometry: &CrankGeometry, speed_rad_s: f64) -> Result<CylinderPressure, String> {
         match self {
             PressureModel::Table(points) => CylinderPressure::from_table(points),
-            PressureModel::SingleZone(p) => CylinderPressure::single_zone(geometry, p, speed_rad_s),
-            PressureModel::Motored(p) => CylinderPressure::motored(geometry, p, speed_rad_s),
+            PressureModel::SingleZone(p) => CylinderPressure::single_zone(geometry, p, speed_rad_s)?.within(p.pressure_bound(geometry, true)?),
+            PressureModel::Motored(p) => CylinderPressure::motored(geometry, p, speed_rad_s)?.within(p.pressure_bound(geometry, false)?),
         }
     }
 }
@@ -408,6 +408,34 @@ pub struct CylinderPressure {
     /// Node spacing when `angle[k]` = k·step.
     step: Option<f64>,
     peak: (f64, f64),
+}
+
+impl SingleZone {
+    /// The highest pressure the charge can reach (issue 20: an intake pressure or temperature of
+    /// 1e-300 gave nodes of −4.7e275 and 5.8e226 Pa): adiabatic compression from the whole
+    /// cylinder to the clearance volume, p_ivc r^γ, plus the whole fuel energy released there at
+    /// constant volume, (γ − 1) Q / V_c (the Otto limit); a later, spread release and heat loss
+    /// only lower it.
+    fn pressure_bound(&self, geometry: &CrankGeometry, fired: bool) -> Result<f64, String> {
+        let cylinder = Cylinder::new(geometry, self.compression_ratio)?;
+        let q = if fired { self.fuel_energy.max(0.0) } else { 0.0 };
+        Ok(self.intake_pressure * self.compression_ratio.powf(self.gamma) + (self.gamma - 1.0) * q / cylinder.clearance_volume)
+    }
+}
+
+impl CylinderPressure {
+    /// The curve, if every node lies in [0, bound]; otherwise the parameters describe no
+    /// working cylinder and are refused with the node that leaves it.
+    fn within(self, bound: f64) -> Result<Self, String> {
+        let limit = bound * (1.0 + 1e-9);
+        match self.angle.iter().zip(&self.p).find(|(_, &p)| !(p >= 0.0 && p <= limit)) {
+            None => Ok(self),
+            Some((a, p)) => Err(format!(
+                "the single-zone pressure reaches {p:e} Pa at {:.2}°, outside [0, {bound:e}] Pa (adiabatic compression and the whole fuel energy at top dead centre): the parameters describe no working cylinder",
+                a.to_degrees()
+            )),
+        }
+    }
 }
 
 /// Value and x-derivative of the cubic Hermite segment through (p0, m0) at t = 0 and (p1, m1) at
@@ -1594,6 +1622,16 @@ mod tests {
         let pf = fired.build(&g, w).unwrap().peak().1;
         assert!(pf > 2.0 * pm);
         assert!(table.build(&g, w).is_ok());
+        // Issue 20: a charge of 1e-300 Pa or 1e-300 K gives no working cylinder, refused by name.
+        // (With Woschni heat transfer the integration left every physical range: nodes of
+        // −4.7e275 Pa and 5.8e226 Pa.)
+        let hot = SingleZone { heat_transfer: true, ..fired_crf() };
+        for z in [SingleZone { intake_pressure: 1e-300, ..hot.clone() }, SingleZone { intake_temperature: 1e-300, ..hot }] {
+            let refused = PressureModel::SingleZone(z).build(&g, w).unwrap_err();
+            assert!(refused.contains("describe no working cylinder") || refused.contains("integration failed"), "{refused}");
+        }
+        let bound = fired_crf().pressure_bound(&g, true).unwrap();
+        assert!(pf < bound && pm < fired_crf().pressure_bound(&g, false).unwrap(), "{pf} {pm} {bound}");
     }
 
     // ----- calibration --------------------------------------------------------------------
