@@ -446,12 +446,15 @@ impl<'a> Slave<'a> {
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), String> {
         let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 1) });
-        self.count_warning(status, time + step);
+        self.record_step(status, time + step);
         self.check(status, "fmi2DoStep")
     }
 
-    fn count_warning(&mut self, status: sys::fmi2Status, end: f64) {
+    /// Counts an fmi2DoStep call ending at `end`: a warning (and the first one's time), and an
+    /// error or fatal status, after which the instance is only freed.
+    fn record_step(&mut self, status: sys::fmi2Status, end: f64) {
         self.steps += 1;
+        self.failed |= status == sys::fmi2Status_fmi2Error || status == sys::fmi2Status_fmi2Fatal;
         if status == sys::fmi2Status_fmi2Warning {
             self.warnings += 1;
             self.first_warning.get_or_insert(end);
@@ -488,8 +491,7 @@ impl<'a> Slave<'a> {
     /// fmi2DoStep's raw status (the master tells Discard from Error).
     pub fn do_step_status(&mut self, time: f64, step: f64) -> sys::fmi2Status {
         let status = self.timed(|b, c| unsafe { b.fmi2DoStep(c, time, step, 0) });
-        self.failed |= status == sys::fmi2Status_fmi2Error || status == sys::fmi2Status_fmi2Fatal;
-        self.count_warning(status, time + step);
+        self.record_step(status, time + step);
         status
     }
 
