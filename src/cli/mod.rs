@@ -73,17 +73,32 @@ fn value_refs(fmu: &Fmu, names: &[&str]) -> Result<Vec<u32>, String> {
 }
 
 /// FMU log messages (through fmi-sys's logger) go to standard error with the instance name.
+/// Of an instance's warnings of one kind (a step outside its model's validity, which may recur
+/// at every step, or a discarded step) only the first is written: the run's summary counts the
+/// steps outside the validity, and the error names the step that failed.
 pub fn init_logging() {
-    struct Stderr;
+    struct Stderr {
+        warned: std::sync::Mutex<std::collections::HashSet<String>>,
+    }
     impl log::Log for Stderr {
         fn enabled(&self, _: &log::Metadata) -> bool {
             true
         }
         fn log(&self, r: &log::Record) {
+            if r.level() == log::Level::Warn {
+                // One line per instance and kind of call ("fmi2DoStep", "fmi2DoStep discarded").
+                let message = r.args().to_string();
+                let kind = message.split(':').next().unwrap_or_default();
+                let mut warned = self.warned.lock().unwrap_or_else(|e| e.into_inner());
+                if warned.insert(format!("{}\0{kind}", r.target())) {
+                    eprintln!("[{}] {}: {message} (the first such warning of {}: later ones are not shown)", r.level(), r.target(), r.target());
+                }
+                return;
+            }
             eprintln!("[{}] {}: {}", r.level(), r.target(), r.args());
         }
         fn flush(&self) {}
     }
-    static LOGGER: Stderr = Stderr;
-    let _ = log::set_logger(&LOGGER).map(|()| log::set_max_level(log::LevelFilter::Info));
+    static LOGGER: std::sync::LazyLock<Stderr> = std::sync::LazyLock::new(|| Stderr { warned: Default::default() });
+    let _ = log::set_logger(&*LOGGER).map(|()| log::set_max_level(log::LevelFilter::Info));
 }

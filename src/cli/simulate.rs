@@ -137,11 +137,14 @@ pub fn run(a: Args) -> Result<(), String> {
         run.wall_seconds,
         run.real_time_factor()
     );
-    print!("{}", run.warning_summary());
+    let report_dir = report_dir.map(Path::to_path_buf).or_else(|| bundled.then(|| PathBuf::from("results").join(&system.name)));
+    // An engine report's summary names the warnings itself.
+    if report_dir.is_none() {
+        print!("{}", run.warning_summary());
+    }
     for cycle in &run.algebraic_loops {
         println!("  algebraic loop, solved at every communication point: {}", cycle.join(", "));
     }
-    let report_dir = report_dir.map(Path::to_path_buf).or_else(|| bundled.then(|| PathBuf::from("results").join(&system.name)));
     println!("  wrote {}", output.display());
     let stopped = run.stopped.as_ref().map(|why| format!("the run stopped early: {why} (results so far written)"));
     if let Some(dir) = report_dir {
@@ -151,8 +154,13 @@ pub fn run(a: Args) -> Result<(), String> {
         let report = engine::Report::new(&system, &loaded, &run).and_then(|r| engine::write(&r, &system, &loaded, &run, &dir).map(|()| r));
         let report = match (report, &stopped) {
             (Ok(report), _) => report,
-            (Err(e), Some(why)) => return Err(format!("{why}; no report: {e}")),
-            (Err(e), None) => return Err(e),
+            (Err(e), stopped) => {
+                print!("{}", run.warning_summary());
+                return Err(match stopped {
+                    Some(why) => format!("{why}; no report: {e}"),
+                    None => e,
+                });
+            }
         };
         print!("{}", report.summary());
         println!("  wrote the last cycle's plots and summary.txt, and {}.csv (every macro step of the run), in {}", system.name, dir.display());

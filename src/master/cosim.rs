@@ -325,7 +325,7 @@ impl Run {
     pub fn warning_summary(&self) -> String {
         self.warnings
             .iter()
-            .map(|(name, n, of, first)| format!("  {name}: {n} of {of} steps outside the model's validity (fmi2Warning), the first ending at t = {first} s; its log says why\n"))
+            .map(|(name, n, of, first)| format!("  {name}: {n} of {of} steps outside the model's validity (fmi2Warning), the first ending at t = {first} s (why: its first warning, on standard error)\n"))
             .collect()
     }
 }

@@ -94,6 +94,9 @@ pub struct Report {
     pub time_by_component: String,
     pub real_time_factor: f64,
     pub macro_steps: usize,
+    /// The components whose steps left their model's validity, a line each
+    /// (cosim::Run::warning_summary); empty when none did.
+    pub warnings: String,
 }
 
 /// Amplitudes of the harmonics k = 1 … n of samples uniform over one period (a discrete Fourier
@@ -245,6 +248,7 @@ impl Report {
             time_by_component: super::cosim::time_by_component(run),
             real_time_factor: run.real_time_factor(),
             macro_steps: run.macro_steps,
+            warnings: run.warning_summary(),
         })
     }
 
@@ -270,6 +274,7 @@ impl Report {
             let _ = writeln!(s, "{line}");
         }
         let _ = writeln!(s, "  {:<10} {:>10.2} {:>10.3}", "total", total, total * self.cycle_time / self.displacement / 1e3);
+        s.push_str(&self.warnings);
         s
     }
 }

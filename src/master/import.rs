@@ -35,6 +35,8 @@ pub struct Description {
     pub can_get_and_set_state: bool,
     /// CoSimulation providesDirectionalDerivative.
     pub provides_directional_derivative: bool,
+    /// LogCategories: the names of the categories the FMU declares.
+    pub log_categories: Vec<String>,
 }
 
 impl Description {
@@ -99,6 +101,7 @@ impl Description {
                     current = Some(v);
                 }
                 b"Outputs" => in_outputs = !is_empty,
+                b"Category" => d.log_categories.push(get("name")),
                 b"Unknown" if in_outputs => {
                     let index: usize = get("index").parse().map_err(|_| "an output Unknown has a bad index".to_string())?;
                     let deps = match attrs.get("dependencies") {
@@ -349,7 +352,26 @@ impl<'a> Slave<'a> {
         if component.is_null() {
             return Err(format!("{}: fmi2Instantiate failed", fmu.description.model_identifier));
         }
-        Ok(Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false, initialized: false, failed: false, warnings: 0, first_warning: None, steps: 0 })
+        let slave = Slave { fmu, instance_name: name.to_string(), component, _callbacks: callbacks, busy: std::time::Duration::ZERO, timed: false, initialized: false, failed: false, warnings: 0, first_warning: None, steps: 0 };
+        slave.log_warnings();
+        Ok(slave)
+    }
+
+    /// Asks the FMU to log why it answers fmi2Warning (and fmi2Error), where it declares the
+    /// standard categories for them, and nothing else: the reason a step left its model's
+    /// validity reaches the importer's logger. An FMU that declares neither logs as it was
+    /// instantiated (debug logging off), and one that refuses keeps it off: the log is an aid,
+    /// not a condition of the run.
+    fn log_warnings(&self) {
+        let wanted: Vec<CString> = ["logStatusWarning", "logStatusError"]
+            .into_iter()
+            .filter(|c| self.fmu.description.log_categories.iter().any(|d| d == c))
+            .map(|c| CString::new(c).expect("no NUL"))
+            .collect();
+        if !wanted.is_empty() {
+            let names: Vec<*const std::ffi::c_char> = wanted.iter().map(|c| c.as_ptr()).collect();
+            let _ = unsafe { self.fmu.binding.fmi2SetDebugLogging(self.component, 1, names.len(), names.as_ptr()) };
+        }
     }
 
     /// Set up at `start_time` and through initialization mode, with the start values.

@@ -8,6 +8,7 @@ use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, V
 pub use tribodyn::fmus::piston_skirt::{motion, vr, SkirtedPiston, N_OWN, PARAMETERS};
 pub use tribodyn::fmus::skirt_film as film;
 use tribodyn::physics::skirt::secondary_motion::{Primary, SecondaryOutputs};
+use tribodyn::physics::film::contact;
 use tribodyn::physics::skirt::SkirtLoads;
 
 
@@ -61,11 +62,17 @@ static INFO: ModelInfo = ModelInfo {
 #[derive(Clone)]
 pub struct PistonSkirt {
     piston: SkirtedPiston,
+    /// The nominal gaps (thrust, anti-thrust) of the outputs last written, negative in
+    /// interference: the outputs report the film, never below zero, and `validity` the gap.
+    gaps: [f64; 2],
 }
 
 impl PistonSkirt {
-    fn write(&self, v: &mut Values, o: &SecondaryOutputs) {
+    /// Writes the outputs. A film is never negative: where the nominal surfaces overlap the
+    /// film output is 0 and the step answers fmi2Warning with the overlap (`validity`).
+    fn write(&mut self, v: &mut Values, o: &SecondaryOutputs) {
         let l: &SkirtLoads = &o.loads;
+        self.gaps = [l.min_film_thrust, l.min_film_antithrust];
         let outputs = [
             (vr::FRICTION_FORCE, l.friction_force),
             (vr::ECCENTRICITY_TOP, o.eccentricity_top),
@@ -75,8 +82,8 @@ impl PistonSkirt {
             (vr::NORMAL_FORCE_THRUST, l.normal_force_thrust),
             (vr::NORMAL_FORCE_ANTITHRUST, l.normal_force_antithrust),
             (vr::ASPERITY_FORCE, l.asperity_force),
-            (vr::MIN_FILM_THRUST, l.min_film_thrust),
-            (vr::MIN_FILM_ANTITHRUST, l.min_film_antithrust),
+            (vr::MIN_FILM_THRUST, l.min_film_thrust.max(0.0)),
+            (vr::MIN_FILM_ANTITHRUST, l.min_film_antithrust.max(0.0)),
             (vr::MAX_PRESSURE, l.max_pressure),
             (vr::POWER_LOSS, l.power_loss),
             (vr::SLAP_ENERGY, o.slap_energy),
@@ -106,12 +113,20 @@ impl Model for PistonSkirt {
     }
 
     fn new(v: &Values, context: &Context) -> Result<Self, String> {
-        let mut model = PistonSkirt { piston: SkirtedPiston::new(v, context)? };
-        // The start position must be one the film accepts (inside the clearance), checked with
-        // the liner at rest: the model is also built to restore a state, whose position and
-        // inputs replace the start and its inputs.
+        let mut model = PistonSkirt { piston: SkirtedPiston::new(v, context)?, gaps: [f64::INFINITY; 2] };
+        // The start position must be inside the clearance, checked with the liner at rest: the
+        // model is also built to restore a state, whose position and inputs replace the start
+        // and its inputs. A skirt started in the liner wall has no meaning to integrate from.
         let p = Primary { liner_displacement: 0.0, liner_velocity: 0.0, ..model.primary(v) };
-        model.piston.outputs(&p).map_err(|e| format!("the initial skirt position: {e}"))?;
+        let o = model.piston.outputs(&p).map_err(|e| format!("the initial skirt position: {e}"))?;
+        for (side, gap) in [("thrust", o.loads.min_film_thrust), ("anti-thrust", o.loads.min_film_antithrust)] {
+            if gap < 0.0 {
+                return Err(format!(
+                    "initial_eccentricity_top = {} m and initial_eccentricity_bottom = {} m put the skirt {:.3} µm into the liner on the {side} side: the start must be inside the clearance",
+                    v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM), -gap * 1e6
+                ));
+            }
+        }
         Ok(model)
     }
 
@@ -142,6 +157,14 @@ impl Model for PistonSkirt {
 
     fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
         self.piston.set_state_values(x)
+    }
+
+    /// A film below the range of the rough-film model, or a skirt in interference, on either
+    /// side (`contact::film_validity`).
+    fn validity(&self, v: &Values) -> Option<String> {
+        let sigma = v.real(film::vr::ROUGHNESS);
+        let [thrust, antithrust] = self.gaps;
+        contact::film_validity("min_film_thrust", thrust, sigma).or_else(|| contact::film_validity("min_film_antithrust", antithrust, sigma))
     }
 }
 

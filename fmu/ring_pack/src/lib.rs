@@ -8,6 +8,7 @@
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
 pub use tribodyn::fmus::ring_pack::{ivr, ring_pack, svr, vr, PARAMETERS, RINGS};
+use tribodyn::physics::film::contact;
 use tribodyn::physics::ring::{PackInputs, PackOutputs, RingPack};
 
 const fn ring_out(n: u32, k: u32) -> u32 {
@@ -70,15 +71,21 @@ fn inputs(v: &Values) -> PackInputs {
 #[derive(Clone)]
 pub struct RingPackModel {
     pack: RingPack,
+    /// The rings' nominal minimum gaps of the outputs last written, negative in interference:
+    /// the outputs report the film, never below zero, and `validity` the gap.
+    gaps: [f64; RINGS],
 }
 
 impl RingPackModel {
-    fn write(&self, v: &mut Values, o: &PackOutputs) {
+    /// Writes the outputs. A film is never negative: where a ring's face and the liner overlap
+    /// its film output is 0 and the step answers fmi2Warning with the overlap (`validity`).
+    fn write(&mut self, v: &mut Values, o: &PackOutputs) {
         v.set_real(vr::FRICTION_FORCE, o.friction_force);
         v.set_real(vr::POWER_LOSS, o.power_loss);
         for (k, r) in o.rings.iter().enumerate() {
             let n = k as u32 + 1;
-            for (j, x) in [r.friction_force, r.min_film, r.asperity_force, r.power_loss, r.film_force].into_iter().enumerate() {
+            self.gaps[k] = r.min_film;
+            for (j, x) in [r.friction_force, r.min_film.max(0.0), r.asperity_force, r.power_loss, r.film_force].into_iter().enumerate() {
                 v.set_real(ring_out(n, j as u32), x);
             }
         }
@@ -98,7 +105,7 @@ impl Model for RingPackModel {
     }
 
     fn new(v: &Values, _context: &Context) -> Result<Self, String> {
-        Ok(RingPackModel { pack: ring_pack(v)? })
+        Ok(RingPackModel { pack: ring_pack(v)?, gaps: [f64::INFINITY; RINGS] })
     }
 
     fn evaluate(&mut self, v: &mut Values, _time: f64) -> Result<(), ModelError> {
@@ -132,6 +139,13 @@ impl Model for RingPackModel {
 
     fn set_state(&mut self, state: &[f64]) -> Result<(), String> {
         self.pack.set_state(state)
+    }
+
+    /// A ring film below the range of the rough-film model, or in interference
+    /// (`contact::film_validity`), for the first ring that leaves it.
+    fn validity(&self, v: &Values) -> Option<String> {
+        let sigma = v.real(vr::ROUGHNESS);
+        self.gaps.iter().enumerate().find_map(|(k, &gap)| contact::film_validity(&format!("ring{}_min_film", k + 1), gap, sigma))
     }
 }
 

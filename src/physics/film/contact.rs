@@ -258,7 +258,22 @@ pub fn expected_gap(h: f64, sigma: f64) -> f64 {
 }
 
 /// Lower end of the range the Patir–Cheng fits were made for.
-const FIT_MIN_H: f64 = 0.5;
+pub const FIT_MIN_H: f64 = 0.5;
+
+/// Where a rough film's nominal gap `gap` (m) leaves the range of the average Reynolds
+/// equation with Greenwood–Tripp contact, for a composite roughness `sigma` (issue 20): below
+/// zero the nominal surfaces overlap (interference: the bodies' bulk deformation, which the
+/// model leaves out, carries the load), below [`FIT_MIN_H`] σ the Patir–Cheng flow factors are
+/// held at their fits' end. A message naming `what`, the value and the limit.
+pub fn film_validity(what: &str, gap: f64, sigma: f64) -> Option<String> {
+    if gap < 0.0 {
+        Some(format!("{what}: the nominal surfaces overlap by {:.3} µm (interference; the film model needs a gap >= 0)", -gap * 1e6))
+    } else if gap < FIT_MIN_H * sigma {
+        Some(format!("{what} = {:.3} µm is below {FIT_MIN_H} σ = {:.3} µm, the end of the Patir–Cheng flow factors' range (composite roughness σ = {:.3} µm)", gap * 1e6, FIT_MIN_H * sigma * 1e6, sigma * 1e6))
+    } else {
+        None
+    }
+}
 
 /// Pressure-flow factor φ_x(H), isotropic roughness (PC-1).
 pub fn pressure_flow_factor(h_over_sigma: f64) -> f64 {
@@ -597,5 +612,21 @@ mod tests {
             }
         }
         eprintln!("factor table, largest errors by column: {worst:?}");
+    }
+
+    /// Issue 20: a film inside the rough-film model's range is valid; below 0.5 σ (the
+    /// Patir–Cheng fits' end) or in interference it is named with its value and limit, at two
+    /// roughnesses.
+    #[test]
+    fn a_film_below_the_flow_factors_range_or_in_interference_is_named() {
+        for sigma in [0.37e-6, 1.2e-6] {
+            assert_eq!(film_validity("h", FIT_MIN_H * sigma * (1.0 + 1e-12), sigma), None);
+            assert_eq!(film_validity("h", 20.0 * sigma, sigma), None);
+            let thin = film_validity("ring1_min_film", 0.4 * sigma, sigma).unwrap();
+            assert!(thin.starts_with("ring1_min_film = ") && thin.contains(&format!("{:.3} µm", 0.4 * sigma * 1e6)) && thin.contains(&format!("{:.3} µm", 0.5 * sigma * 1e6)), "{thin}");
+            let overlap = film_validity("min_film_thrust", -0.2e-6, sigma).unwrap();
+            assert!(overlap.contains("overlap by 0.200 µm") && overlap.contains("interference"), "{overlap}");
+            assert!(film_validity("h", 0.0, sigma).unwrap().contains("below"));
+        }
     }
 }

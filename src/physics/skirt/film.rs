@@ -888,6 +888,17 @@ impl SkirtFilm {
                 base[k.index(i, j)] = params.centred_gap(l - k.node_x(i), psi[j]);
             }
         }
+        // A skirt that does not fit the bore when centred (clearance, profile and thermal
+        // expansion together) has no film to solve: the model is meaningless, not just stiff.
+        let (q, tightest) = base.iter().copied().enumerate().fold((0, f64::INFINITY), |a, (q, g)| if g < a.1 { (q, g) } else { a });
+        if !(tightest > 0.0) {
+            let depth = l - k.node_x(q / nj);
+            let thermal = params.thermal.map_or(String::new(), |t| format!(", thermal expansion from {} K", t.temperature_reference));
+            return Err(format!(
+                "skirt film: the centred skirt does not fit the bore: its gap is {:.3} µm at {:.2} mm below the skirt top (radial_clearance {:.3} µm with the profile drop{thermal}); the film needs a positive gap",
+                tightest * 1e6, depth * 1e3, params.radial_clearance * 1e6
+            ));
+        }
         let compliance_full = match &params.compliance {
             SkirtCompliance::Rigid => None,
             SkirtCompliance::UniformWall { thickness, youngs_modulus, poisson_ratio } => Some(Arc::new(ComplianceMatrix::uniform_wall(ni, nc, w, r, *thickness, *youngs_modulus, *poisson_ratio)?)),
@@ -1003,6 +1014,12 @@ impl SkirtFilm {
                     return Err(self.unconverged(pos, solves, change_c, change_r, "no more iterations allowed"));
                 }
                 mixer.step(&mut x, &g);
+            }
+            // A node held at the map's ceiling needs more than any finite pressure (past the
+            // pressure–viscosity law's asymptote; the viscosity there is the 1e12 Pa·s cap): the
+            // rigid film has no solution at this position, and its friction would be the cap's.
+            if self.capped(which) {
+                return Err(format!("skirt film: the rigid film needs more than the pressure map's ceiling ({PRESSURE_MAP_MAX:.0e} Pa) at {pos:?}: past the pressure–viscosity law's asymptote only an elastic skirt (compliance) carries the load"));
             }
             solves
         };
@@ -2150,16 +2167,59 @@ mod tests {
         let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();
         assert!(f.loads(&pos(f64::NAN, 0.0, 0.0, 0.0), &op(1.0)).unwrap_err().contains("e_top"));
         assert!(f.loads(&pos(0.0, 0.0, 0.0, 0.0), &SkirtOperating { liner_temperature: -5.0, ..op(1.0) }).is_err());
-        // Mixed lubrication at a min film of about σ: finite loads, asperities carrying a share.
-        let l = f.loads(&pos(17.5e-6, 17.5e-6, 0.0, 0.0), &op(1.0)).unwrap();
+        // Mixed lubrication at a min film of about σ, sliding slowly: finite loads, asperities
+        // carrying a share (at 1 m/s this rigid film has no solution: the next test).
+        let l = f.loads(&pos(17.5e-6, 17.5e-6, 0.0, 0.0), &op(0.01)).unwrap();
         assert!(l.min_film_thrust < 1e-6 && l.asperity_force < 0.0 && l.force.is_finite(), "{l:?}");
         // Pushed through the liner: finite loads or a clear error, never a NaN or a panic.
         match f.loads(&pos(30e-6, 30e-6, 0.0, 0.0), &op(1.0)) {
             Ok(l) => assert!(l.force.is_finite() && l.moment.is_finite()),
-            Err(e) => assert!(e.contains("did not converge"), "{e}"),
+            Err(e) => assert!(e.contains("did not converge") || e.contains("pressure map's ceiling"), "{e}"),
         }
         assert!(ComplianceMatrix::parse("3 3\n0 99 1e-12\n").unwrap_err().contains("outside"));
     }
+    // Issue 20: a rigid film that needs more than any finite pressure is an error, not loads.
+    // Before, the CRF450R skirt 1 µm from the liner at 1 m/s returned OK with the 5 GPa map
+    // ceiling at its wedge, the viscosity there at its 1e12 Pa·s cap and a friction force of
+    // −1.0e11 N (−9.4e12 N at 0.5 µm and 20 m/s). Where the film has a solution (2 µm at 1 and
+    // 5 m/s) its peak pressure stays below 1 GPa and its friction below 100 N.
+    #[test]
+    fn a_rigid_film_past_the_pressure_maps_ceiling_is_an_error() {
+        for compressible in [false, true] {
+            let par = SkirtParameters { compressible, ..SkirtParameters::default() };
+            let c = par.radial_clearance;
+            let mut f = SkirtFilm::new(par).unwrap();
+            for (gap, v) in [(1e-6, 1.0), (0.5e-6, 20.0)] {
+                let e = f.loads(&pos(c - gap, c - gap, 0.0, 0.0), &op(v)).unwrap_err();
+                assert!(e.contains("pressure map's ceiling") && e.contains("compliance"), "gap {gap}, v {v}: {e}");
+            }
+            for v in [1.0, 5.0] {
+                let l = f.loads(&pos(c - 2e-6, c - 2e-6, 0.0, 0.0), &op(v)).unwrap();
+                assert!(l.max_pressure < 1e9 && l.friction_force.abs() < 100.0, "v {v}: {l:?}");
+            }
+        }
+    }
+
+    // Issue 20: a skirt that does not fit the bore when centred is refused when it is built.
+    // Before, the CRF450R skirt with its clearance given at 0 K (its thermal expansion then
+    // takes ≈ 450 µm off an 18 µm clearance) was accepted and returned negative films; 40 K
+    // below the skirt's top temperature it takes ≈ 37 µm off at the crown.
+    #[test]
+    fn a_skirt_that_does_not_fit_the_bore_is_refused() {
+        let crf = SkirtParameters::default();
+        let t = crf.thermal.expect("the CRF450R skirt has a thermal profile");
+        for reference in [0.0, t.temperature_top - 40.0] {
+            let par = SkirtParameters { thermal: Some(ThermalProfile { temperature_reference: reference, ..t }), ..crf.clone() };
+            let e = SkirtFilm::new(par).unwrap_err();
+            assert!(e.contains("does not fit the bore") && e.contains("positive gap"), "{reference} K: {e}");
+        }
+        // A reference 10 K below the top temperature takes ≈ 5.5 µm off at the crown: it fits, and
+        // so does a clearance of 1 nm with no ovality or thermal profile.
+        let par = SkirtParameters { thermal: Some(ThermalProfile { temperature_reference: t.temperature_top - 10.0, ..t }), ..crf.clone() };
+        assert!(SkirtFilm::new(par).is_ok());
+        assert!(SkirtFilm::new(SkirtParameters { radial_clearance: 1e-9, thermal: None, ovality: 0.0, ..crf.clone() }).is_ok());
+    }
+
     // 13. The half panel is the full panel: the full 27 × 47 grid (ambient on both arc edges),
     //     solved with the same film mirrored, carries the same lateral force and moment as
     //     `loads` on the half (1e-10), for a drifting and a tilted skirt (isoviscous smooth film,
