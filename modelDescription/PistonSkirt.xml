@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{5a944990-12f5-7212-094f-6c9a40690e0f}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.5.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{592f6949-f9b7-3263-1314-da86c20b882e}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.6.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonSkirt" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">

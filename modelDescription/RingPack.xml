@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RingPack" guid="{69fdd430-4ee9-8e1a-2801-df7c3f842c77}" description="Compression and oil-control rings against the liner in mixed lubrication, with inter-ring gas pressures" version="0.2.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RingPack" guid="{4472599f-97ae-4d23-69d4-963e9c64171e}" description="Compression and oil-control rings against the liner in mixed lubrication, with inter-ring gas pressures" version="0.3.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RingPack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">

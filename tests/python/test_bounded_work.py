@@ -32,8 +32,11 @@ def case(fmu_name, parameters, step):
     variables = {v.name: v for v in md.modelVariables}
     log = []
 
+    statuses = []
+
     def logger(env, name, status, category, message):
         log.append(message.decode("utf-8", "replace") if message else "")
+        statuses.append(status)
 
     from ctypes import byref
     from fmpy import calloc, free
@@ -69,6 +72,7 @@ def case(fmu_name, parameters, step):
             result["step"] = e.status
         result["seconds"] = time.monotonic() - start
     result["log"] = log
+    result["log_statuses"] = statuses
     print(json.dumps(result))
 
 
@@ -94,11 +98,13 @@ def test_a_step_beyond_one_calls_work_is_discarded_at_once(fmu_name, parameters)
 
 
 @pytest.mark.parametrize("offset", [-1e-3, -1.0])
-def test_a_skirt_started_far_outside_its_clearance_answers_within_the_cap(offset):
-    # Before: 29 s (-1 mm) and 464 s (-1 m) before the first step was discarded.
+def test_a_skirt_started_far_outside_its_clearance_is_refused_at_once(offset):
+    # Before: 29 s (-1 mm) and 464 s (-1 m) before the first step was discarded; a start in the
+    # liner wall is now refused at initialisation (test_validity.py names the reason).
+    start = time.monotonic()
     r = run_case("PistonSkirt", {"initial_eccentricity_top": offset}, step=1e-3)
-    assert r["step"] == FMI2_DISCARD, r
-    assert r["seconds"] < ANSWER_SECONDS, r
+    assert r["set"] == FMI2_ERROR and r["step"] is None, r
+    assert time.monotonic() - start < ANSWER_SECONDS + 5.0, r
 
 
 @pytest.mark.parametrize("fmu_name, parameter", [

@@ -52,7 +52,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "PistonSkirt",
     model_name: "PistonSkirt",
     description: "Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out",
-    version: "0.5.0",
+    version: "0.6.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02823529411764706, step_size: 2e-5 },
     documentation: include_str!("../documentation.html"),

@@ -53,7 +53,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "RingPack",
     model_name: "RingPack",
     description: "Compression and oil-control rings against the liner in mixed lubrication, with inter-ring gas pressures",
-    version: "0.2.0",
+    version: "0.3.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.0342857142857142857, step_size: 4.761904761904762e-6 },
     documentation: include_str!("../documentation.html"),
