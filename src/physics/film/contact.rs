@@ -62,7 +62,7 @@ fn normal_density(lambda: f64) -> f64 {
 }
 
 /// Standard normal upper tail Q(λ) = P(s > λ).
-fn normal_tail(lambda: f64) -> f64 {
+pub(crate) fn normal_tail(lambda: f64) -> f64 {
     0.5 * libm::erfc(lambda / SQRT_2)
 }
 

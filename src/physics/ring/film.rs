@@ -969,6 +969,71 @@ mod tests {
         }
     }
 
+    /// A rough ring (composite σ 0.37 µm) of the given liner share, flat or barrelled, and its
+    /// cavitation pressure.
+    fn rough_ring(b: f64, crown: f64, liner_share: f64, cavitation: f64, nodes: usize) -> RingFilm {
+        let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
+        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
+        let rough = Roughness { contact: gt, liner_share, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
+        RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, Some(rough), cavitation, nodes).unwrap()
+    }
+
+    /// Pure squeeze of a flat rough face (Patir & Cheng's average Reynolds equation, equal
+    /// roughness): ∂/∂x(φ_x h³/(12µ) ∂p/∂x) = ∂h̄_T/∂t = Φ(H) ḣ, Φ the normal distribution
+    /// (dh̄_T/dh of the mean gap), so at a uniform film p = 6µVΦ x(b − x)/(φ_x h³) and the load
+    /// is w = µ V b³ Φ(H) / (φ_x(H) h³), V = −ḣ. At H = 1 and 2 (Φ = 0.841, 0.977), within 1e-3
+    /// (the table's slope of h̄_T is its interpolant's, 5e-4 of Φ at most at ΔH = 0.002).
+    #[test]
+    fn a_flat_rough_face_in_squeeze_carries_the_average_reynolds_load() {
+        let b = 2.4e-3;
+        let mut film = rough_ring(b, 0.0, 0.5, -1e9, 401);
+        let sigma = 0.37e-6;
+        let normal_cdf = |x: f64| 1.0 - contact::normal_tail(x);
+        for big_h in [1.0, 2.0] {
+            let h = big_h * sigma;
+            let v = 1e-4;
+            let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
+            let exact = MU * v * b.powi(3) * normal_cdf(big_h) / (contact::pressure_flow_factor(big_h) * h.powi(3));
+            assert!((s.film_load - exact).abs() < 1e-3 * exact, "H {big_h}: {} vs {exact} N/m", s.film_load);
+        }
+    }
+
+    /// Sliding at a uniform film (a flat face, ambient at both edges: no pressure) the viscous
+    /// friction is Couette shear with Patir & Cheng's shear-stress factors, (PC-2):
+    /// F = µ u b (φ_f(H) + (2 V_rl − 1) φ_fs(H)) / h, here with equal roughness and with the liner
+    /// carrying 0.8 of it, at H = 1 and 2.5, within 1e-5 (the factor table's interpolation).
+    #[test]
+    fn sliding_at_a_uniform_rough_film_shears_with_the_patir_cheng_factors() {
+        let b = 2.4e-3;
+        let sigma = 0.37e-6;
+        for share in [0.5, 0.8] {
+            let mut film = rough_ring(b, 0.0, share, 0.0, 201);
+            for (big_h, u) in [(1.0, 4.0), (2.5, -7.0)] {
+                let h = big_h * sigma;
+                let s = film.solve(h, &cond(u, f64::INFINITY), 0.0, Mode::Given { h_dot: 0.0 }).unwrap();
+                let f = contact::shear_stress_factors(big_h);
+                let exact = MU * u * b * (f.phi_f + (2.0 * share - 1.0) * f.phi_fs) / h;
+                assert!(s.film_load.abs() < 1e-9 * MU * u.abs() * b / h, "no pressure at a uniform film: {}", s.film_load);
+                assert!((s.viscous_friction - exact).abs() < 1e-5 * exact.abs(), "share {share}, H {big_h}: {} vs {exact}", s.viscous_friction);
+            }
+        }
+    }
+
+    /// The shear-flow term of unequally rough faces, u/2 (2 V_rl − 1) σ Φ_s(H) in the Couette flux
+    /// (PC-1): a barrel sliding at 1.2 σ carries a load that moves with the liner's share in one
+    /// direction (monotone through the equal share), and a share 1e-9 off equal (which takes the
+    /// general path of the face terms) carries the equal share's load to 1e-6.
+    #[test]
+    fn unequal_roughness_adds_the_shear_flow_to_the_couette_flux() {
+        let b = 2.4e-3;
+        let h = 1.2 * 0.37e-6;
+        let load = |share: f64| rough_ring(b, 6e-6, share, 0.0, 401).solve(h, &cond(5.0, f64::INFINITY), 0.0, Mode::Given { h_dot: 0.0 }).unwrap().film_load;
+        let (low, equal, high) = (load(0.2), load(0.5), load(0.8));
+        assert!((low - equal) * (equal - high) > 0.0 && (low - high).abs() > 1e-3 * equal, "{low} {equal} {high}");
+        let near = load(0.5 + 1e-9);
+        assert!((near - equal).abs() < 1e-6 * equal, "{near} vs {equal}");
+    }
+
     /// Mixed lubrication: with rough surfaces the ring pressed hard at low speed settles where
     /// film plus asperities carry the load; the asperity share grows as the speed falls, and the
     /// converged balance holds to 1e-9.
