@@ -197,3 +197,63 @@ fn a_discarded_step_is_retried_in_halves_from_the_saved_states() {
         assert!((end[k] - reference[k]).abs() < 1e-12, "column {k}: {} against {}", end[k], reference[k]);
     }
 }
+
+/// The oscillator with b seeing `factor` times a's coupling force and a seeing b's position
+/// shifted by `offset` (the SSP linear transformation of a connection), solved exactly:
+/// m1 ẍ1 = −k1 x1 − kc (x1 − x2 − δ), m2 ẍ2 = −k2 x2 + f kc (x1 − x2 − δ) (case 1, undamped) is
+/// affine, ż = A z + g, so z(t) is exp of the 5 × 5 matrix [A g; 0 0] on (z0, 1).
+fn transformed_exact(factor: f64, offset: f64, t: f64) -> [f64; 4] {
+    let c = TwoMass::case(1);
+    let mut m = nalgebra::Matrix5::<f64>::zeros();
+    let a = c.matrix();
+    for i in 0..4 {
+        for j in 0..4 {
+            m[(i, j)] = a[i][j];
+        }
+    }
+    for j in 0..4 {
+        m[(3, j)] = [factor * c.kc, 0.0, -(c.k2 + factor * c.kc), 0.0][j] / c.m2;
+    }
+    m[(1, 4)] = c.kc * offset / c.m1;
+    m[(3, 4)] = -factor * c.kc * offset / c.m2;
+    let [x1, v1, x2, v2] = TwoMass::START;
+    let z = (m * t).exp() * nalgebra::Vector5::new(x1, v1, x2, v2, 1.0);
+    [z[0], z[1], z[2], z[3]]
+}
+
+// A connection's factor and offset reach every coupling: with b taking half of a's coupling
+// force and a seeing x2 + 1 m, each scheme keeps its accuracy against the transformed system's
+// exact solution (the errors at 1 ms of the plain oscillator, times 2 for the changed modes),
+// and the linear-implicit one, whose step sensitivities carry the factor, stays a hundred times
+// better than held inputs.
+#[test]
+fn a_connections_factor_and_offset_reach_every_coupling() {
+    let (factor, offset) = (0.5, 1.0);
+    let mut system = system();
+    for c in system.connections.iter_mut() {
+        match (c.to_component.as_str(), c.to_connector.as_str()) {
+            ("b", "coupling_force") => c.factor = factor,
+            ("a", "x2") => c.offset = offset,
+            _ => {}
+        }
+    }
+    let loaded = Loaded::load(&system).unwrap();
+    let record = ["a.x1".to_string(), "b.x2".to_string()];
+    let error = |s: &Settings| {
+        let run = simulate(&system, &loaded, s, 0.0, STOP, &record).unwrap();
+        run.rows.iter().map(|r| {
+            let z = transformed_exact(factor, offset, r[0]);
+            (r[1] - z[0]).abs().max((r[2] - z[2]).abs())
+        }).fold(0.0, f64::max)
+    };
+    let plain = |s: &Settings| max_error(&run(s), 1);
+    for (algorithm, extrapolation) in [(Algorithm::Jacobi, 0), (Algorithm::GaussSeidel, 1), (Algorithm::LinearImplicit, 1)] {
+        let s = settings(algorithm, extrapolation, 1e-3);
+        let (got, reference) = (error(&s), plain(&s));
+        eprintln!("{} extrapolation {extrapolation}: {got:.3e} m transformed, {reference:.3e} m plain", algorithm.name());
+        assert!(got < 2.0 * reference, "{}: {got} against {reference}", algorithm.name());
+    }
+    let held = error(&settings(Algorithm::Jacobi, 0, 1e-3));
+    let implicit = error(&settings(Algorithm::LinearImplicit, 1, 1e-3));
+    assert!(implicit < held / 100.0, "{implicit} vs {held}");
+}
