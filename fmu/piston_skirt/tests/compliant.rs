@@ -50,13 +50,13 @@ fn the_gasoline_engines_stiffest_compliant_film_converges() {
     let residual = f.compliance_residual().expect("a compliant film");
     eprintln!("|C(p + p_a) - δ| = {residual:.2e} m, bound {:.2e} m", tolerance * roughness);
     assert!(residual < tolerance * roughness, "|C(p + p_a) - δ| = {residual:e} m");
-    // The deflection carries the load: the rigid skirt at the same position and inputs has a
-    // thinner thrust film and a larger force (the film the wall opens).
+    // The deflection carries the load: the rigid skirt at the same position and inputs has no
+    // film at all, its wedge needing more than the pressure map's 5 GPa ceiling (before issue 20
+    // it returned that capped film, with the viscosity at its 1e12 Pa·s cap, as loads).
     let mut rigid = v.clone();
     rigid.integers[film::ivr::COMPLIANCE as usize] = 0;
-    let r = film::build(&rigid, &Context { resources: None }, &shared_geometry(&rigid)).unwrap().loads(&position, &operating).unwrap();
-    eprintln!("rigid at the same state: thrust film {:.3e} m, force {:.1} N", r.min_film_thrust, r.force);
-    assert!(r.min_film_thrust < l.min_film_thrust && r.force.abs() > l.force.abs(), "rigid {r:?}");
+    let e = film::build(&rigid, &Context { resources: None }, &shared_geometry(&rigid)).unwrap().loads(&position, &operating).unwrap_err();
+    assert!(e.contains("pressure map's ceiling") && e.contains("compliance"), "rigid: {e}");
     let again = f.loads(&position, &operating).unwrap();
     assert_eq!(f.last_iterations, 2);
     assert_eq!(again, l);
