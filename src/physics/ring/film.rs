@@ -1034,6 +1034,45 @@ mod tests {
         assert!((near - equal).abs() < 1e-6 * equal, "{near} vs {equal}");
     }
 
+    /// A face no oil reaches (the supply film thinner than the smallest gap) is dry: the gas
+    /// pressure varies linearly between the edges, so the load is b (p_lower + p_upper)/2 and
+    /// there is no viscous friction; both sliding directions, two pressure pairs, to 1e-12.
+    #[test]
+    fn a_dry_face_carries_the_mean_of_the_gas_pressures() {
+        let b = 2.4e-3;
+        let (mut film, _) = barrel(b, 2e-6, 3.0, 201);
+        for (p_lower, p_upper) in [(1e5, 3e6), (4e6, 2e5)] {
+            for u in [5.0, -5.0] {
+                let c = FilmConditions { sliding_speed: u, viscosity: MU, p_lower, p_upper, oil_supply: 0.5e-6 };
+                let s = film.solve(2e-6, &c, 0.0, Mode::Given { h_dot: 0.0 }).unwrap();
+                let exact = b * 0.5 * (p_lower + p_upper);
+                assert!((s.film_load - exact).abs() < 1e-12 * exact, "u {u}: {} vs {exact}", s.film_load);
+                assert_eq!(s.viscous_friction, 0.0);
+            }
+        }
+    }
+
+    /// In the smooth limit of a rough film (σ = 1 nm: Φ(H) and φ_x at 1, no asperities) a
+    /// barrel's squeeze load at given h and ḣ is the smooth closed form of
+    /// `squeeze_alone_carries_the_load_at_reversal`, each node's mean-gap slope taken at its own
+    /// gap h_min + s(x); two films and crowns, within 1e-3.
+    #[test]
+    fn a_nearly_smooth_rough_barrel_squeezes_as_the_smooth_closed_form() {
+        let b = 2.4e-3;
+        for (h, crown) in [(1e-6, 10e-6), (3e-6, 4e-6)] {
+            let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
+            let rough = Roughness { contact: GreenwoodTripp::new(1e-9, 0.04, 0.001, e).unwrap(), liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
+            let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, Some(rough), -1e9, 2001).unwrap();
+            let v = 1e-3;
+            let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
+            let r = b * b / (8.0 * crown);
+            let xe = 0.5 * b / (2.0 * r * h).sqrt();
+            let he = h + crown;
+            let exact = 6.0 * MU * v * r * ((2.0 * r).sqrt() / h.powf(1.5) * (xe / (1.0 + xe * xe) + xe.atan()) - b / (he * he));
+            assert!((s.film_load - exact).abs() < 1e-3 * exact, "{} vs {exact}", s.film_load);
+        }
+    }
+
     /// Mixed lubrication: with rough surfaces the ring pressed hard at low speed settles where
     /// film plus asperities carry the load; the asperity share grows as the speed falls, and the
     /// converged balance holds to 1e-9.
