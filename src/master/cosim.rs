@@ -249,6 +249,19 @@ impl Settings {
     }
 }
 
+/// The step-size controller of step doubling for a scheme of order `order`, whose local error
+/// goes as h^(order + 1): the next step over this one, 0.9 error^(−1/(order + 1)) (Hairer, Nørsett
+/// & Wanner, Solving ODEs I, II.4, eq. (4.13), safety factor 0.9), growing at most twice after
+/// an accepted step (error ≤ 1, twice at error 0) and shrinking to between 0.2 and 0.9 after a
+/// rejected one.
+fn step_factor(error: f64, order: f64) -> f64 {
+    if error <= 0.0 {
+        return 2.0;
+    }
+    let factor = 0.9 * error.powf(-1.0 / (order + 1.0));
+    if error <= 1.0 { factor.clamp(0.2, 2.0) } else { factor.clamp(0.2, 0.9) }
+}
+
 /// A connection resolved to slaves and value references: to = factor · from + offset.
 #[derive(Clone, Debug)]
 struct Link {
@@ -881,10 +894,9 @@ impl<'a> Master<'a> {
             let result = match outcome {
                 Ok(error) if error <= 1.0 => {
                     self.release(start);
-                    let grow = if error > 0.0 { (0.9 * error.powf(-1.0 / (order + 1.0))).clamp(0.2, 2.0) } else { 2.0 };
-                    return Ok((h, (h * grow).clamp(min_step, max_step)));
+                    return Ok((h, (h * step_factor(error, order)).clamp(min_step, max_step)));
                 }
-                Ok(error) => Ok((0.9 * error.powf(-1.0 / (order + 1.0))).clamp(0.2, 0.9)),
+                Ok(error) => Ok(step_factor(error, order)),
                 Err(e) => Err(e),
             };
             self.restore(&start)?;
@@ -1449,6 +1461,21 @@ mod tests {
         system.settings.insert("algorithm".into(), "gs".into());
         system.settings.insert("step".into(), "-1".into());
         assert!(Settings::for_system(&system).unwrap_err().contains("the macro step must be a positive finite number"));
+    }
+
+    /// The controller of step doubling, (4.13) of Hairer, Nørsett & Wanner: an error of 8 at
+    /// order 2 (local error ∝ h³) asks for half the step, 0.9 · 8^(−1/3) = 0.45; an error of 1/4 at
+    /// order 1 for 0.9 · 4^(1/2) = 1.8 times it; the clamps at 0.2 and 2, and at 0.9 just past the
+    /// tolerance.
+    #[test]
+    fn the_step_controller_is_the_textbook_one() {
+        assert!((step_factor(8.0, 2.0) - 0.45).abs() < 1e-15);
+        assert!((step_factor(0.25, 1.0) - 1.8).abs() < 1e-15);
+        assert!((step_factor(1.0 + 1e-3, 2.0) - 0.9 * (1.0f64 + 1e-3).powf(-1.0 / 3.0)).abs() < 1e-15);
+        assert_eq!(step_factor(1e6, 1.0), 0.2);
+        assert_eq!(step_factor(1e-9, 1.0), 2.0);
+        assert_eq!(step_factor(0.0, 3.0), 2.0);
+        assert_eq!(step_factor(0.99, 1.0), 0.9 * 0.99f64.powf(-0.5));
     }
 
     /// The real-time factor is wall time over simulated time (the recorded rows' span); a run
