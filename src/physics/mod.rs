@@ -30,6 +30,24 @@ pub fn substeps(span: f64, max_step: f64) -> usize {
 /// take about a second here (`scripts/bench`: `ring_step_us`).
 pub const MAX_SUBSTEPS: usize = 100_000;
 
+/// Seconds of CPU time this thread has used (POSIX: its CPU-time clock), so that a work limit
+/// or a timing does not move with the other work on the machine; elsewhere, wall time since a
+/// fixed instant.
+pub fn thread_cpu_seconds() -> f64 {
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+        // SAFETY: clock_gettime writes the timespec it is given.
+        unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+        ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+    }
+    #[cfg(not(unix))]
+    {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
+    }
+}
+
 /// [`substeps`], refused with the reason when it would exceed [`MAX_SUBSTEPS`] (a step to
 /// take shorter: the FMUs discard it).
 pub fn bounded_substeps(span: f64, max_step: f64) -> Result<usize, String> {

@@ -1,5 +1,5 @@
 """Issue 20: bounded work in every FMU. A step no internal integration can take within one
-call's work (1e5 internal steps, 2e4 skirt film solutions or a second of the skirt's wall time) is
+call's work (1e5 internal steps, 12 000 skirt film solves or a second of the skirt's CPU time) is
 discarded at once with the reason, and a max step too small to mean anything is refused when
 it is set. Each case runs in its own process with a timeout, so a regression hangs no suite.
 

@@ -1620,6 +1620,10 @@ impl SkirtFilm {
 }
 
 impl SkirtFilmModel for SkirtFilm {
+    fn last_solves(&self) -> usize {
+        self.last_iterations
+    }
+
     fn loads(&mut self, position: &SkirtPosition, operating: &SkirtOperating) -> Result<SkirtLoads, String> {
         for (n, v) in [("e_top", position.e_top), ("e_bottom", position.e_bottom), ("v_top", position.v_top), ("v_bottom", position.v_bottom), ("sliding_speed", operating.sliding_speed), ("cylinder_pressure", operating.cylinder_pressure)] {
             check_finite(n, v)?;
@@ -2279,16 +2283,14 @@ mod tests {
     #[cfg(unix)] // clock_gettime's thread CPU clock is POSIX
     fn timing() {
         // Thread CPU time, so that other processes on the machine do not count.
+        // The thread's CPU time: other work on the machine does not enter the figures.
         struct Instant(f64);
         impl Instant {
             fn now() -> Self {
-                let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-                // SAFETY: clock_gettime writes the timespec it is given.
-                unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-                Instant(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+                Instant(crate::physics::thread_cpu_seconds())
             }
             fn elapsed(&self) -> std::time::Duration {
-                std::time::Duration::from_secs_f64(Instant::now().0 - self.0)
+                std::time::Duration::from_secs_f64(crate::physics::thread_cpu_seconds() - self.0)
             }
         }
         let mut f = SkirtFilm::new(SkirtParameters::default()).unwrap();

@@ -70,6 +70,12 @@ pub trait SkirtFilmModel {
     /// changing the film's history.
     fn loads(&mut self, position: &SkirtPosition, operating: &SkirtOperating) -> Result<SkirtLoads, String>;
 
+    /// The linear film solutions the last successful `loads` took (its work: iterations of an
+    /// iterative film, one for a film solved at once).
+    fn last_solves(&self) -> usize {
+        1
+    }
+
     /// The last position passed to `loads` is accepted as the end of a step (films that carry
     /// history, such as a mass-conserving one, advance it here).
     fn accept(&mut self) {}

@@ -199,16 +199,28 @@ pub struct SecondaryOutputs {
     pub liner_displacement: f64,
 }
 
-/// The most film solutions one `advance` may take (issue 20: a step started far outside the
-/// clearance ran for 12–52 s): a deterministic bound, about a second of the E6 skirt's film
-/// (`scripts/bench`: `skirt_solve_us`, some 55 µs).
-pub const MAX_FILM_EVALUATIONS: usize = 20_000;
+/// The most film solves (each one linear solution of a panel's Reynolds equation, as the film
+/// counts them: `SkirtFilmModel::last_solves`) one `advance` may take. A film evaluation away
+/// from the engines' states iterates many solves (20 000 evaluations took 10 s in
+/// tests/python/test_fuzz.py), and a compliant skirt's takes tens to hundreds: counting the
+/// solves bounds the work by what is done, the same on any machine. 12 000 rigid solves of
+/// the CRF450R's 27 × 47 film (55 µs each, 145 µs with their share of the damping solves) take
+/// 0.7–1.7 s here; the hardest recorded compliant step (the gasoline engine's step 776,
+/// `fmu/piston_skirt/tests/compliant.rs`) takes 9052.
+pub const MAX_FILM_SOLVES: usize = 12_000;
 
-/// The wall time after which one `advance` gives up (a safety net beside the count: a film
-/// solution away from the engines' states takes up to ~0.5 ms, and 20 000 of them took 10 s
-/// in tests/python/test_fuzz.py). An engine's step takes milliseconds, so the net decides
-/// nothing in a run that would otherwise end.
+/// The CPU time (this thread's) after which one `advance` gives up all the same: a net for
+/// parameter sets whose solves are far dearer than the bundled ones (a fine grid). CPU time, not
+/// wall time, so that other work on the machine does not discard a step (a 1 s wall-time net
+/// discarded a compliant step of the debug build on a loaded machine).
 pub const MAX_STEP_SECONDS: f64 = 1.0;
+
+/// Film evaluations and the film solves inside them, counted over one `advance`.
+#[derive(Clone, Copy, Debug, Default)]
+struct Work {
+    evaluations: usize,
+    solves: usize,
+}
 
 /// Statistics of one `advance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -216,6 +228,8 @@ pub struct StepReport {
     pub accepted: usize,
     pub rejected: usize,
     pub film_evaluations: usize,
+    /// The film solves inside the evaluations (`SkirtFilmModel::last_solves`).
+    pub film_solves: usize,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -391,13 +405,14 @@ impl SecondaryMotion {
         )
     }
 
-    fn loads(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, count: &mut usize) -> Result<SkirtLoads, String> {
-        *count += 1;
+    fn loads(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, work: &mut Work) -> Result<SkirtLoads, String> {
+        work.evaluations += 1;
         let pos = self.skirt(x, v, p);
         if ![pos.e_top, pos.e_bottom, pos.v_top, pos.v_bottom].iter().all(|q| q.is_finite()) {
             return Err("the secondary motion is not finite".into());
         }
         let l = film.loads(&pos, &self.operating(p))?;
+        work.solves += film.last_solves();
         if ![l.force, l.moment, l.friction_force].iter().all(|q| q.is_finite()) {
             return Err(format!("the skirt film returned non-finite loads at {pos:?}"));
         }
@@ -439,7 +454,7 @@ impl SecondaryMotion {
         v: &Vector3<f64>,
         p: &Primary,
         loads: &SkirtLoads,
-        count: &mut usize,
+        work: &mut Work,
     ) -> Result<Matrix3<f64>, String> {
         let g0 = self.forces(x, v, p, &loads.into());
         // The film's length scale is its thickness where it has one, else the displacement.
@@ -453,7 +468,7 @@ impl SecondaryMotion {
         for (j, dx) in steps.iter().enumerate() {
             let mut xp = *x;
             xp[j] += dx;
-            let l = self.loads(film, &xp, v, p, count)?;
+            let l = self.loads(film, &xp, v, p, work)?;
             let g = self.forces(&xp, v, p, &(&l).into());
             for i in 0..2 {
                 k[(i, j)] = (g[i] - g0[i]) / dx;
@@ -472,9 +487,9 @@ impl SecondaryMotion {
     }
 
     /// The film at a step's start evaluated under the step's inputs, if it was carried over.
-    fn fresh<'s>(&self, film: &mut dyn SkirtFilmModel, start: &'s mut Start, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, count: &mut usize) -> Result<&'s SkirtLoads, String> {
+    fn fresh<'s>(&self, film: &mut dyn SkirtFilmModel, start: &'s mut Start, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, work: &mut Work) -> Result<&'s SkirtLoads, String> {
         if let Start::Carried(_) = start {
-            *start = Start::Fresh(self.loads(film, x, v, p, count)?);
+            *start = Start::Fresh(self.loads(film, x, v, p, work)?);
         }
         match start {
             Start::Fresh(l) => Ok(l),
@@ -483,8 +498,8 @@ impl SecondaryMotion {
     }
 
     /// The film's linearisation (∂G/∂v, ∂G/∂x) at a state.
-    fn linearise(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads, count: &mut usize) -> Result<Linearisation, String> {
-        Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, loads, count)? })
+    fn linearise(&self, film: &mut dyn SkirtFilmModel, x: &Vector3<f64>, v: &Vector3<f64>, p: &Primary, loads: &SkirtLoads, work: &mut Work) -> Result<Linearisation, String> {
+        Ok(Linearisation { damping: self.damping_matrix(loads), stiffness: self.stiffness_matrix(film, x, v, p, loads, work)? })
     }
 
     /// One implicit step of h from (x, v): x' = x + ½h (v + v'), M (v' − v) = h G(x', v'),
@@ -525,7 +540,7 @@ impl SecondaryMotion {
         lin: &mut Linearisation,
         rate: &mut f64,
         history: Option<(&Vector3<f64>, f64)>,
-        count: &mut usize,
+        work: &mut Work,
     ) -> Result<Step, String> {
         let start_forces = |start: &Start| match start {
             Start::Fresh(l) => self.forces(x0, v0, p, &l.into()),
@@ -568,7 +583,7 @@ impl SecondaryMotion {
         let mut eta = rate.max(1e-3).powf(0.8);
         for _ in 0..40 {
             let x = x0 + (v0 + v) * (0.5 * h);
-            let loads = self.loads(film, &x, &v, p, count)?;
+            let loads = self.loads(film, &x, &v, p, work)?;
             let g = self.forces(&x, &v, p, &(&loads).into());
             // The film's damping comes with every evaluation: the Jacobian takes it at the
             // iterate, so a damping kept from a thinner or thicker film does not shrink or
@@ -635,8 +650,8 @@ impl SecondaryMotion {
             // the step's start, and the iteration again from its predictor.
             if (moved || slow) && !refreshed {
                 refreshed = true;
-                let loads0 = self.fresh(film, start, x0, v0, p, count)?;
-                *lin = self.linearise(film, x0, v0, p, loads0, count)?;
+                let loads0 = self.fresh(film, start, x0, v0, p, work)?;
+                *lin = self.linearise(film, x0, v0, p, loads0, work)?;
                 g0 = start_forces(start);
                 lu = jacobian(&lin.damping, &lin.stiffness);
                 v = predictor(&lu, lin, &g0)?;
@@ -670,9 +685,9 @@ impl SecondaryMotion {
             // The steps of dt at max_step alone must fit one call's work.
             crate::physics::bounded_substeps(dt, cfg.max_step)?;
         }
-        let started = std::time::Instant::now();
         let mut report = StepReport::default();
-        let count = &mut report.film_evaluations;
+        let started = crate::physics::thread_cpu_seconds();
+        let work = &mut Work::default();
         let mut x = Vector3::from(state.position);
         let mut v = Vector3::from(state.velocity);
         let mut t = 0.0;
@@ -681,10 +696,10 @@ impl SecondaryMotion {
         let (mut start, mut lin) = match (&state.linearisation, state.end_forces) {
             (Some(a), Some(f)) => (Start::Carried(f), Linearisation::from_array(a)),
             (kept, _) => {
-                let loads = self.loads(film, &x, &v, p, count)?;
+                let loads = self.loads(film, &x, &v, p, work)?;
                 let lin = match kept {
                     Some(a) => Linearisation::from_array(a),
-                    None => self.linearise(film, &x, &v, p, &loads, count)?,
+                    None => self.linearise(film, &x, &v, p, &loads, work)?,
                 };
                 (Start::Fresh(loads), lin)
             }
@@ -699,7 +714,7 @@ impl SecondaryMotion {
         while t < dt * (1.0 - 1e-12) {
             let step = h.min(dt - t);
             let history = (previous_step > 0.0).then_some((&previous_velocity, previous_step));
-            match self.implicit_step(film, &x, &v, &mut start, step, p, &mut lin, &mut rate, history, count) {
+            match self.implicit_step(film, &x, &v, &mut start, step, p, &mut lin, &mut rate, history, work) {
                 Ok(Step { position, velocity, loads, error: err }) if cfg.fixed || err <= 1.0 => {
                     film.accept();
                     warm = film.warm_start();
@@ -722,7 +737,7 @@ impl SecondaryMotion {
                     // The error estimate takes the start's forces: carried over from the last
                     // inputs, their change would stay in every shorter retry's estimate.
                     film.set_warm_start(&warm)?;
-                    self.fresh(film, &mut start, &x, &v, p, count)?;
+                    self.fresh(film, &mut start, &x, &v, p, work)?;
                 }
                 Err(e) => {
                     if cfg.fixed {
@@ -734,30 +749,30 @@ impl SecondaryMotion {
                         return Err(format!("the secondary motion cannot be resolved with steps above {} s: {e}", cfg.min_step));
                     }
                     film.set_warm_start(&warm)?;
-                    let loads = self.fresh(film, &mut start, &x, &v, p, count)?;
-                    lin = self.linearise(film, &x, &v, p, loads, count)?;
+                    let loads = self.fresh(film, &mut start, &x, &v, p, work)?;
+                    lin = self.linearise(film, &x, &v, p, loads, work)?;
                 }
             }
             if h < cfg.min_step {
                 return Err(format!("the secondary motion needs steps below min_step = {} s", cfg.min_step));
             }
-            let seconds = started.elapsed().as_secs_f64();
+            let seconds = crate::physics::thread_cpu_seconds() - started;
             if seconds > MAX_STEP_SECONDS {
                 return Err(format!(
-                    "the secondary motion took {seconds:.1} s of work ({} film solutions) and reached {t:.3e} of {dt:e} s: more than the {MAX_STEP_SECONDS} s one step may take",
-                    *count
+                    "the secondary motion took {seconds:.1} s of CPU time ({} film solves) and reached {t:.3e} of {dt:e} s: more than the {MAX_STEP_SECONDS} s one step may take",
+                    work.solves
                 ));
             }
-            if *count > MAX_FILM_EVALUATIONS {
+            if work.solves > MAX_FILM_SOLVES {
                 return Err(format!(
-                    "the secondary motion took {} film solutions ({} steps accepted, {} rejected) and reached {:.3e} of {dt:e} s: more than the {MAX_FILM_EVALUATIONS} one step may take",
-                    *count, report.accepted, report.rejected, t
+                    "the secondary motion took {} film solves ({} film evaluations) and reached {t:.3e} of {dt:e} s: more than the {MAX_FILM_SOLVES} one step may take",
+                    work.solves, work.evaluations
                 ));
             }
         }
         let loads = match solved {
             Some(l) => l,
-            None => *self.fresh(film, &mut start, &x, &v, p, count)?,
+            None => *self.fresh(film, &mut start, &x, &v, p, work)?,
         };
         state.position = x.into();
         state.velocity = v.into();
@@ -770,6 +785,8 @@ impl SecondaryMotion {
         state.newton_rate = rate;
         state.previous_velocity = previous_velocity.into();
         state.previous_step = previous_step;
+        report.film_evaluations = work.evaluations;
+        report.film_solves = work.solves;
         Ok((loads, report))
     }
 
@@ -780,7 +797,7 @@ impl SecondaryMotion {
         let v = Vector3::from(state.velocity);
         let loads = match loads {
             Some(l) => l,
-            None => self.loads(film, &x, &v, p, &mut 0)?,
+            None => self.loads(film, &x, &v, p, &mut Work::default())?,
         };
         let pos = self.skirt(&x, &v, p);
         let s = &self.piston;
@@ -934,7 +951,7 @@ pub(crate) mod tests {
         }
     }
 
-    /// Issue 20: a step the motion cannot resolve stops at the cap of film solutions, with the
+    /// Issue 20: a step the motion cannot resolve stops at the cap of film solves, with the
     /// reason, however small the minimum step; a step beyond 1e5 max steps is refused before
     /// any solution.
     #[test]
@@ -942,9 +959,9 @@ pub(crate) mod tests {
         let m = SecondaryMotion { integration: Integration { tolerance: 1e-12, max_step: 1e-4, min_step: 0.0, fixed: false }, ..motion(piston(), 1e-12, 1e-4) };
         let mut s = m.state_at(0.0, 0.0);
         let refused = m.advance(&mut Noise(1), &mut s, &primary(30e5, 0.1, 0.0), 1e-3).unwrap_err();
-        assert!(refused.contains("film solutions") && refused.contains("more than the 20000 one step may take"), "{refused}");
-        let solutions: usize = refused.split(" film solutions").next().unwrap().rsplit(' ').next().unwrap().parse().unwrap();
-        assert!((MAX_FILM_EVALUATIONS..MAX_FILM_EVALUATIONS + 20).contains(&solutions), "{refused}");
+        assert!(refused.contains("film solves") && refused.contains("more than the 12000 one step may take"), "{refused}");
+        let solves: usize = refused.split(" film solves").next().unwrap().rsplit(' ').next().unwrap().parse().unwrap();
+        assert!((MAX_FILM_SOLVES..MAX_FILM_SOLVES + 20).contains(&solves), "{refused}");
         let refused = m.advance(&mut Noise(1), &mut s, &primary(30e5, 0.1, 0.0), 1e300).unwrap_err();
         assert!(refused.contains("one step may take"), "{refused}");
     }
