@@ -935,6 +935,16 @@ mod tests {
         }
     }
 
+    /// The squeeze load per unit circumference of a parabolic face (width b, crown height `crown`)
+    /// at film h approaching at V: w = 6µVR[√(2R)/h^{3/2} (ξ_e/(1+ξ_e²) + arctan ξ_e) − b/h_e²],
+    /// R = b²/(8 crown), ξ_e = (b/2)/√(2Rh), h_e = h + crown the film at the edges.
+    fn parabolic_squeeze_load(b: f64, crown: f64, h: f64, v: f64) -> f64 {
+        let r = b * b / (8.0 * crown);
+        let xe = 0.5 * b / (2.0 * r * h).sqrt();
+        let he = h + crown;
+        6.0 * MU * v * r * ((2.0 * r).sqrt() / h.powf(1.5) * (xe / (1.0 + xe * xe) + xe.atan()) - b / (he * he))
+    }
+
     /// Pure squeeze (u = 0, the reversal): a parallel face (no crown) under a constant load w
     /// approaches the liner as the closed form 1/h² = 1/h₀² + 2wt/(µb³); and a barrel's squeeze
     /// load at given h and ḣ equals the closed form of the finite-width parabolic squeeze,
@@ -961,10 +971,7 @@ mod tests {
             let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, None, -1e9, 2001).unwrap();
             let v = 1e-3;
             let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
-            let r = b * b / (8.0 * crown);
-            let xe = 0.5 * b / (2.0 * r * h).sqrt();
-            let he = h + crown;
-            let exact = 6.0 * MU * v * r * ((2.0 * r).sqrt() / h.powf(1.5) * (xe / (1.0 + xe * xe) + xe.atan()) - b / (he * he));
+            let exact = parabolic_squeeze_load(b, crown, h, v);
             assert!((s.film_load - exact).abs() < 1e-3 * exact, "{} vs {exact}", s.film_load);
         }
     }
@@ -1065,10 +1072,7 @@ mod tests {
             let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, Some(rough), -1e9, 2001).unwrap();
             let v = 1e-3;
             let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
-            let r = b * b / (8.0 * crown);
-            let xe = 0.5 * b / (2.0 * r * h).sqrt();
-            let he = h + crown;
-            let exact = 6.0 * MU * v * r * ((2.0 * r).sqrt() / h.powf(1.5) * (xe / (1.0 + xe * xe) + xe.atan()) - b / (he * he));
+            let exact = parabolic_squeeze_load(b, crown, h, v);
             assert!((s.film_load - exact).abs() < 1e-3 * exact, "{} vs {exact}", s.film_load);
         }
     }
