@@ -976,11 +976,11 @@ mod tests {
         }
     }
 
-    /// A rough ring (composite σ 0.37 µm) of the given liner share, flat or barrelled, and its
-    /// cavitation pressure.
-    fn rough_ring(b: f64, crown: f64, liner_share: f64, cavitation: f64, nodes: usize) -> RingFilm {
+    /// A rough ring (steel on cast iron, ηβσ = 0.04, σ/β = 1e-3) of composite roughness σ and
+    /// the given liner share, flat or barrelled, and its cavitation pressure.
+    pub(super) fn rough_ring(b: f64, crown: f64, sigma: f64, liner_share: f64, cavitation: f64, nodes: usize) -> RingFilm {
         let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
-        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
+        let gt = GreenwoodTripp::new(sigma, 0.04, 0.001, e).unwrap();
         let rough = Roughness { contact: gt, liner_share, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
         RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, Some(rough), cavitation, nodes).unwrap()
     }
@@ -993,7 +993,7 @@ mod tests {
     #[test]
     fn a_flat_rough_face_in_squeeze_carries_the_average_reynolds_load() {
         let b = 2.4e-3;
-        let mut film = rough_ring(b, 0.0, 0.5, -1e9, 401);
+        let mut film = rough_ring(b, 0.0, 0.37e-6, 0.5, -1e9, 401);
         let sigma = 0.37e-6;
         let normal_cdf = |x: f64| 1.0 - contact::normal_tail(x);
         for big_h in [1.0, 2.0] {
@@ -1014,7 +1014,7 @@ mod tests {
         let b = 2.4e-3;
         let sigma = 0.37e-6;
         for share in [0.5, 0.8] {
-            let mut film = rough_ring(b, 0.0, share, 0.0, 201);
+            let mut film = rough_ring(b, 0.0, 0.37e-6, share, 0.0, 201);
             for (big_h, u) in [(1.0, 4.0), (2.5, -7.0)] {
                 let h = big_h * sigma;
                 let s = film.solve(h, &cond(u, f64::INFINITY), 0.0, Mode::Given { h_dot: 0.0 }).unwrap();
@@ -1034,7 +1034,7 @@ mod tests {
     fn unequal_roughness_adds_the_shear_flow_to_the_couette_flux() {
         let b = 2.4e-3;
         let h = 1.2 * 0.37e-6;
-        let load = |share: f64| rough_ring(b, 6e-6, share, 0.0, 401).solve(h, &cond(5.0, f64::INFINITY), 0.0, Mode::Given { h_dot: 0.0 }).unwrap().film_load;
+        let load = |share: f64| rough_ring(b, 6e-6, 0.37e-6, share, 0.0, 401).solve(h, &cond(5.0, f64::INFINITY), 0.0, Mode::Given { h_dot: 0.0 }).unwrap().film_load;
         let (low, equal, high) = (load(0.2), load(0.5), load(0.8));
         assert!((low - equal) * (equal - high) > 0.0 && (low - high).abs() > 1e-3 * equal, "{low} {equal} {high}");
         let near = load(0.5 + 1e-9);
@@ -1067,9 +1067,7 @@ mod tests {
     fn a_nearly_smooth_rough_barrel_squeezes_as_the_smooth_closed_form() {
         let b = 2.4e-3;
         for (h, crown) in [(1e-6, 10e-6), (3e-6, 4e-6)] {
-            let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
-            let rough = Roughness { contact: GreenwoodTripp::new(1e-9, 0.04, 0.001, e).unwrap(), liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
-            let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: crown }, Some(rough), -1e9, 2001).unwrap();
+            let mut film = rough_ring(b, crown, 1e-9, 0.5, -1e9, 2001);
             let v = 1e-3;
             let s = film.solve(h, &cond(0.0, f64::INFINITY), 0.0, Mode::Given { h_dot: -v }).unwrap();
             let exact = parabolic_squeeze_load(b, crown, h, v);
@@ -1083,10 +1081,7 @@ mod tests {
     #[test]
     fn mixed_regime_shares_the_load_with_the_asperities() {
         let b = 2.49e-3;
-        let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
-        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
-        let rough = Roughness { contact: gt, liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
-        let mut film = RingFilm::new(b, FaceProfile::Parabolic { crown_height: 8e-6 }, Some(rough), 0.0, 81).unwrap();
+        let mut film = rough_ring(b, 8e-6, 0.37e-6, 0.5, 0.0, 81);
         let load = 5e6 * b;
         let mut share = Vec::new();
         for u in [10.0, 1.0, 0.1] {
@@ -1109,17 +1104,13 @@ mod tests {
 #[cfg(test)]
 mod timing {
     use super::*;
-    use crate::physics::film::contact::{composite_modulus, GreenwoodTripp};
 
     /// One implicit step of a rough 31-node ring film in mid-stroke (run in release with
     /// --ignored --nocapture).
     #[test]
     #[ignore]
     fn film_step_timing() {
-        let e = composite_modulus(131e9, 0.3, 120e9, 0.29);
-        let gt = GreenwoodTripp::new(0.37e-6, 0.04, 0.001, e).unwrap();
-        let rough = Roughness { contact: gt, liner_share: 0.5, boundary_shear_strength: 2e6, boundary_friction_coefficient: 0.08 };
-        let mut film = RingFilm::new(2.49e-3, FaceProfile::Parabolic { crown_height: 10e-6 }, Some(rough), 1e5, 31).unwrap();
+        let mut film = super::tests::rough_ring(2.49e-3, 10e-6, 0.37e-6, 0.5, 1e5, 31);
         let mut h = 1e-6;
         let n = 200_000;
         let start = std::time::Instant::now();
