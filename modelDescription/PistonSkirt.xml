@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{592f6949-f9b7-3263-1314-da86c20b882e}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.6.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonSkirt" guid="{c5959cc8-2617-719e-311f-0b67ac588aef}" description="Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out" version="0.7.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonSkirt" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -158,274 +158,282 @@
       <Real unit="s" min="0.0" start="1e-10"/>
     </ScalarVariable>
     <!-- Index 21 -->
+    <ScalarVariable name="side_force_source" valueReference="7" description="Con-rod&apos;s lateral force on the pin: 0 the massless two-force member&apos;s -tan(conrod_angle) x axial force (no crank model connected), 1 the side_force input, held over the step (a crank train&apos;s, with the con-rod&apos;s mass and inertia)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- Index 22 -->
     <ScalarVariable name="radial_clearance" valueReference="20" description="Radial skirt-liner clearance at the profile&apos;s crown, at the reference temperature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="1.8e-5"/>
     </ScalarVariable>
-    <!-- Index 22 -->
+    <!-- Index 23 -->
     <ScalarVariable name="skirt_arc_length" valueReference="21" description="Arc length of each skirt panel (thrust and anti-thrust), centred on its axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.0" start="0.047"/>
     </ScalarVariable>
-    <!-- Index 23 -->
+    <!-- Index 24 -->
     <ScalarVariable name="profile_crown_below_top" valueReference="22" description="Depth of the barrel profile&apos;s crown below the skirt top (parabolic profile)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.0" start="0.013"/>
     </ScalarVariable>
-    <!-- Index 24 -->
+    <!-- Index 25 -->
     <ScalarVariable name="profile_drop_top" valueReference="23" description="Profile drop at the skirt top edge (parabolic profile)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="1.5e-5"/>
     </ScalarVariable>
-    <!-- Index 25 -->
+    <!-- Index 26 -->
     <ScalarVariable name="profile_drop_bottom" valueReference="24" description="Profile drop at the skirt bottom edge (parabolic profile)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- Index 26 -->
+    <!-- Index 27 -->
     <ScalarVariable name="ovality" valueReference="25" description="Ovality: thrust-axis minus pin-axis diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="0.0001"/>
     </ScalarVariable>
-    <!-- Index 27 -->
+    <!-- Index 28 -->
     <ScalarVariable name="thermal_expansion" valueReference="26" description="Linear expansion coefficient of the skirt; 0 for no thermal expansion profile" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/K" min="0.0" start="2.2e-5"/>
     </ScalarVariable>
-    <!-- Index 28 -->
+    <!-- Index 29 -->
     <ScalarVariable name="skirt_temperature_top" valueReference="27" description="Skirt temperature at its top edge (linear to the bottom edge)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" displayUnit="degC" min="0.0" start="428.15"/>
     </ScalarVariable>
-    <!-- Index 29 -->
+    <!-- Index 30 -->
     <ScalarVariable name="skirt_temperature_bottom" valueReference="28" description="Skirt temperature at its bottom edge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" displayUnit="degC" min="0.0" start="418.15"/>
     </ScalarVariable>
-    <!-- Index 30 -->
+    <!-- Index 31 -->
     <ScalarVariable name="reference_temperature" valueReference="29" description="Temperature at which clearance and profile are given" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" displayUnit="degC" min="0.0" start="423.15"/>
     </ScalarVariable>
-    <!-- Index 31 -->
+    <!-- Index 32 -->
     <ScalarVariable name="roughness" valueReference="30" description="Composite rms roughness sigma of skirt and liner" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="4e-7"/>
     </ScalarVariable>
-    <!-- Index 32 -->
+    <!-- Index 33 -->
     <ScalarVariable name="piston_roughness_share" valueReference="31" description="Share sigma_p^2/sigma^2 of the skirt in the composite roughness (0.5: equal, no shear flow)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
-    <!-- Index 33 -->
+    <!-- Index 34 -->
     <ScalarVariable name="eta_beta_sigma" valueReference="32" description="Greenwood-Tripp roughness parameter eta beta sigma (used when greenwood_tripp_k = 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.04"/>
     </ScalarVariable>
-    <!-- Index 34 -->
+    <!-- Index 35 -->
     <ScalarVariable name="sigma_over_beta" valueReference="33" description="Greenwood-Tripp asperity slope parameter sigma/beta" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <!-- Index 35 -->
+    <!-- Index 36 -->
     <ScalarVariable name="composite_modulus" valueReference="34" description="Composite modulus E&apos; = 2/[(1-nu1^2)/E1 + (1-nu2^2)/E2] of skirt and liner" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="0.0" start="78554595443.83347"/>
     </ScalarVariable>
-    <!-- Index 36 -->
+    <!-- Index 37 -->
     <ScalarVariable name="greenwood_tripp_k" valueReference="35" description="Greenwood-Tripp K = (16 sqrt(2) pi/15)(eta beta sigma)^2 sqrt(sigma/beta); 0 to use eta_beta_sigma" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 37 -->
+    <!-- Index 38 -->
     <ScalarVariable name="boundary_friction" valueReference="36" description="Boundary friction coefficient of the asperity load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 38 -->
+    <!-- Index 39 -->
     <ScalarVariable name="vogel_mu0" valueReference="37" description="Vogel mu0 of mu = mu0 exp(Ta/(T[degC] + Tb)) (SAE 20W50 rheology otherwise)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" displayUnit="mPa.s" min="0.0" start="5.6e-5"/>
     </ScalarVariable>
-    <!-- Index 39 -->
+    <!-- Index 40 -->
     <ScalarVariable name="vogel_ta" valueReference="38" description="Vogel Ta" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="0.0" start="1255.5"/>
     </ScalarVariable>
-    <!-- Index 40 -->
+    <!-- Index 41 -->
     <ScalarVariable name="vogel_tb" valueReference="39" description="Vogel Tb, added to the temperature in degC" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" start="117.7"/>
     </ScalarVariable>
-    <!-- Index 41 -->
+    <!-- Index 42 -->
     <ScalarVariable name="liner_oil_film" valueReference="40" description="Oil film on the liner ahead of the skirt (limited supply); 0 for fully flooded" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 42 -->
+    <!-- Index 43 -->
     <ScalarVariable name="wall_thickness" valueReference="41" description="Skirt wall thickness of the analytic compliance (compliance 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.0" start="0.003"/>
     </ScalarVariable>
-    <!-- Index 43 -->
+    <!-- Index 44 -->
     <ScalarVariable name="youngs_modulus" valueReference="42" description="Young&apos;s modulus of the skirt (compliance 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="0.0" start="70000000000.0"/>
     </ScalarVariable>
-    <!-- Index 44 -->
+    <!-- Index 45 -->
     <ScalarVariable name="poisson_ratio" valueReference="43" description="Poisson&apos;s ratio of the skirt (compliance 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.5" start="0.33"/>
     </ScalarVariable>
-    <!-- Index 45 -->
+    <!-- Index 46 -->
     <ScalarVariable name="film_tolerance" valueReference="44" description="Convergence of the film&apos;s iteration (deflection / sigma, peak pressure relative)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.0001"/>
     </ScalarVariable>
-    <!-- Index 46 -->
+    <!-- Index 47 -->
     <ScalarVariable name="min_film_gap" valueReference="45" description="Floor of the gap in the Reynolds equation where the asperities carry the load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" start="5e-8"/>
     </ScalarVariable>
-    <!-- Index 47 -->
+    <!-- Index 48 -->
     <ScalarVariable name="nodes_axial" valueReference="0" description="Film grid nodes along the skirt axis" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="2001" start="27"/>
     </ScalarVariable>
-    <!-- Index 48 -->
+    <!-- Index 49 -->
     <ScalarVariable name="nodes_circumferential" valueReference="1" description="Film grid nodes along each panel&apos;s arc" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="2001" start="47"/>
     </ScalarVariable>
-    <!-- Index 49 -->
+    <!-- Index 50 -->
     <ScalarVariable name="cavitation" valueReference="2" description="0 Swift-Stieber, 1 mass-conserving (JFO)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- Index 50 -->
+    <!-- Index 51 -->
     <ScalarVariable name="flow_factors" valueReference="3" description="1 Patir-Cheng average flow and shear-stress factors, 0 smooth film" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- Index 51 -->
+    <!-- Index 52 -->
     <ScalarVariable name="compressible" valueReference="4" description="1 Dowson-Higginson density in the film, 0 incompressible" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- Index 52 -->
+    <!-- Index 53 -->
     <ScalarVariable name="compliance" valueReference="5" description="Skirt elasticity: 0 rigid, 1 uniform wall (analytic), 2 influence coefficients from compliance_file" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <!-- Index 53 -->
+    <!-- Index 54 -->
     <ScalarVariable name="max_iterations" valueReference="6" description="Largest number of film iterations a panel takes per call: fixed-point iterations (rigid skirt), Newton steps per continuation piece (compliant skirt; at most 30 times as many film solves in all)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="200"/>
     </ScalarVariable>
-    <!-- Index 54 -->
+    <!-- Index 55 -->
     <ScalarVariable name="profile_table" valueReference="0" description="Skirt profile table in the FMU&apos;s resources (depth below top m, drop m); empty for the parabolic profile" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- Index 55 -->
+    <!-- Index 56 -->
     <ScalarVariable name="compliance_file" valueReference="1" description="Influence-coefficient matrix in the FMU&apos;s resources (compliance 2)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- Index 56 -->
+    <!-- Index 57 -->
     <ScalarVariable name="piston_position" valueReference="46" description="Height of the gudgeon-pin axis above the crank axis (not used by the present film: it carries no axial liner profile)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 57 -->
+    <!-- Index 58 -->
     <ScalarVariable name="piston_velocity" valueReference="47" description="Piston velocity along the cylinder axis, positive moving up (the film&apos;s sliding speed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 58 -->
+    <!-- Index 59 -->
     <ScalarVariable name="piston_acceleration" valueReference="48" description="Piston acceleration along the cylinder axis (primary inertia)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 59 -->
+    <!-- Index 60 -->
     <ScalarVariable name="conrod_angle" valueReference="49" description="Con-rod angle from the cylinder axis, positive with the small end towards the thrust side" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 60 -->
+    <!-- Index 61 -->
     <ScalarVariable name="cylinder_pressure" valueReference="50" description="Cylinder gas pressure (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="101325.0"/>
     </ScalarVariable>
-    <!-- Index 61 -->
+    <!-- Index 62 -->
     <ScalarVariable name="liner_displacement" valueReference="51" description="Lateral displacement of the liner at the skirt, positive towards the thrust side" causality="input" variability="continuous">
       <Real unit="m" displayUnit="um" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 62 -->
+    <!-- Index 63 -->
     <ScalarVariable name="liner_velocity" valueReference="52" description="Lateral velocity of the liner at the skirt" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 63 -->
+    <!-- Index 64 -->
     <ScalarVariable name="friction_force" valueReference="53" description="Skirt friction force on the piston along z (viscous + boundary)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 64 -->
+    <!-- Index 65 -->
     <ScalarVariable name="eccentricity_top" valueReference="54" description="Lateral position of the skirt&apos;s top edge relative to the liner axis, + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 65 -->
+    <!-- Index 66 -->
     <ScalarVariable name="eccentricity_bottom" valueReference="55" description="Lateral position of the skirt&apos;s bottom edge relative to the liner axis, + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 66 -->
+    <!-- Index 67 -->
     <ScalarVariable name="tilt_angle" valueReference="56" description="Piston tilt (e_top - e_bottom)/skirt_length, positive with the top towards thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 67 -->
+    <!-- Index 68 -->
     <ScalarVariable name="lateral_velocity" valueReference="57" description="Lateral velocity of the piston axis at the pin, relative to the liner" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- Index 68 -->
+    <!-- Index 69 -->
     <ScalarVariable name="normal_force_thrust" valueReference="58" description="Normal (film + asperity) force on the thrust side, magnitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 69 -->
+    <!-- Index 70 -->
     <ScalarVariable name="normal_force_antithrust" valueReference="59" description="Normal (film + asperity) force on the anti-thrust side, magnitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 70 -->
+    <!-- Index 71 -->
     <ScalarVariable name="asperity_force" valueReference="60" description="Lateral asperity (Greenwood-Tripp) force on the piston, + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 71 -->
+    <!-- Index 72 -->
     <ScalarVariable name="min_film_thrust" valueReference="61" description="Minimum film thickness on the thrust side" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 72 -->
+    <!-- Index 73 -->
     <ScalarVariable name="min_film_antithrust" valueReference="62" description="Minimum film thickness on the anti-thrust side" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 73 -->
+    <!-- Index 74 -->
     <ScalarVariable name="max_pressure" valueReference="63" description="Largest film pressure" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- Index 74 -->
+    <!-- Index 75 -->
     <ScalarVariable name="power_loss" valueReference="64" description="Power dissipated in the skirt conjunction" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 75 -->
+    <!-- Index 76 -->
     <ScalarVariable name="slap_energy" valueReference="65" description="Kinetic energy of the secondary motion relative to the liner" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- Index 76 -->
+    <!-- Index 77 -->
     <ScalarVariable name="liner_force" valueReference="66" description="Lateral force of the skirt on the liner, + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 77 -->
-    <ScalarVariable name="side_force" valueReference="67" description="Lateral force of the con-rod on the pin (two-force member), + thrust" causality="output" variability="continuous" initial="calculated">
+    <!-- Index 78 -->
+    <ScalarVariable name="pin_side_force" valueReference="67" description="Lateral force of the con-rod on the pin that the motion took (side_force_source: the massless two-force member&apos;s or the side_force input), + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 78 -->
+    <!-- Index 79 -->
     <ScalarVariable name="liner_oscillator_displacement" valueReference="68" description="Displacement of the built-in liner oscillator (liner_mass &gt; 0), + thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- Index 80 -->
+    <ScalarVariable name="side_force" valueReference="69" description="Lateral force of the con-rod on the piston, + thrust (a crank train&apos;s side_force); used with side_force_source = 1, held over the step" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="63" dependencies="57 60 61 62"/>
-      <Unknown index="64" dependencies="57 60 61 62"/>
-      <Unknown index="65" dependencies="57 60 61 62"/>
-      <Unknown index="66" dependencies="57 60 61 62"/>
-      <Unknown index="67" dependencies="57 60 61 62"/>
-      <Unknown index="68" dependencies="57 60 61 62"/>
-      <Unknown index="69" dependencies="57 60 61 62"/>
-      <Unknown index="70" dependencies="57 60 61 62"/>
-      <Unknown index="71" dependencies="57 60 61 62"/>
-      <Unknown index="72" dependencies="57 60 61 62"/>
-      <Unknown index="73" dependencies="57 60 61 62"/>
-      <Unknown index="74" dependencies="57 60 61 62"/>
-      <Unknown index="75" dependencies="57 60 61 62"/>
-      <Unknown index="76" dependencies="57 60 61 62"/>
-      <Unknown index="77" dependencies="57 58 59 60 61 62"/>
-      <Unknown index="78" dependencies="57 60 61 62"/>
+      <Unknown index="64" dependencies="58 61 62 63"/>
+      <Unknown index="65" dependencies="58 61 62 63"/>
+      <Unknown index="66" dependencies="58 61 62 63"/>
+      <Unknown index="67" dependencies="58 61 62 63"/>
+      <Unknown index="68" dependencies="58 61 62 63"/>
+      <Unknown index="69" dependencies="58 61 62 63"/>
+      <Unknown index="70" dependencies="58 61 62 63"/>
+      <Unknown index="71" dependencies="58 61 62 63"/>
+      <Unknown index="72" dependencies="58 61 62 63"/>
+      <Unknown index="73" dependencies="58 61 62 63"/>
+      <Unknown index="74" dependencies="58 61 62 63"/>
+      <Unknown index="75" dependencies="58 61 62 63"/>
+      <Unknown index="76" dependencies="58 61 62 63"/>
+      <Unknown index="77" dependencies="58 61 62 63"/>
+      <Unknown index="78" dependencies="58 59 60 61 62 63 80"/>
+      <Unknown index="79" dependencies="58 61 62 63"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 58 59 60 61 62"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 57 60 61 62"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 59 60 61 62 63 80"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 58 61 62 63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

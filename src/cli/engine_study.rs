@@ -46,15 +46,18 @@ fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: 
     let run = reference::simulate(&system, &loaded, h_ref, stop, every)?;
     let reference = Report::new(&system, &loaded, &run)?;
     let check = Report::new(&system, &loaded, &fine)?.compare(&reference)?;
-    println!("# reference: step {reference_deg} deg ({:.3e} s), {:.3} s wall; halving its step changes the total power by {:.2e}, a conjunction's by {:.2e}, a minimum film by {:.2e}",
-        h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error);
+    println!("# reference: step {reference_deg} deg ({:.3e} s), {:.3} s wall; halving its step changes the total power by {:.2e}, a conjunction's by {:.2e}, a minimum film by {:.2e}, a closed film to {:.2e} m",
+        h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error, check.closed_film);
     let fine_report = Report::new(&system, &loaded, &fine)?;
     for (c, f) in reference.conjunctions.iter().zip(&fine_report.conjunctions) {
         let films: Vec<String> = c.min_films.iter().zip(&f.min_films).map(|((n, a), (_, b))| format!("{n} {:.3} / {:.3} µm", a * 1e6, b * 1e6)).collect();
         println!("# reference {}: {:.4} W (half step {:.4} W); {}", c.name, c.mean_power, f.mean_power, films.join(", "));
     }
     println!("# reference total friction power {:.4} W", reference.total_power());
-    println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf");
+    // Then the film the run keeps where the reference's closes (m), the total's error over the
+    // conjunctions the reference keeps open, and each conjunction's error.
+    let each: Vec<String> = reference.conjunctions.iter().map(|c| format!(",{}_power_error", c.name)).collect();
+    println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf,closed_film_m,open_power_error{}", each.concat());
     for a in algorithms {
         for &deg in steps_deg {
             let mut settings = Settings::for_system(&system)?;
@@ -72,7 +75,8 @@ fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: 
                 }
             };
             let c = Report::new(&system, &loaded, &run)?.compare(&reference)?;
-            println!("{a},{deg},{:.6e},{:.3e},{:.3e},{:.3e},{:.3},{:.3}", settings.step, c.total_power_error, c.conjunction_power_error, c.film_error, run.wall_seconds, run.real_time_factor());
+            let each: Vec<String> = c.conjunction_errors.iter().map(|(_, e)| format!(",{e:.3e}")).collect();
+            println!("{a},{deg},{:.6e},{:.3e},{:.3e},{:.3e},{:.3},{:.3},{:.3e},{:.3e}{}", settings.step, c.total_power_error, c.conjunction_power_error, c.film_error, run.wall_seconds, run.real_time_factor(), c.closed_film, c.open_power_error, each.concat());
         }
     }
     Ok(())

@@ -58,11 +58,20 @@ pub mod vr {
     pub const POWER_LOSS: u32 = FIRST_PORT + 18;
     pub const SLAP_ENERGY: u32 = FIRST_PORT + 19;
     pub const LINER_FORCE: u32 = FIRST_PORT + 20;
-    pub const SIDE_FORCE: u32 = FIRST_PORT + 21;
+    /// Output `pin_side_force`: the con-rod's lateral force on the pin the motion took.
+    pub const PIN_SIDE_FORCE: u32 = FIRST_PORT + 21;
     pub const LINER_OWN_DISPLACEMENT: u32 = FIRST_PORT + 22;
+    // input, after the first version's ports
+    /// Input `side_force`: the crank train's lateral force of the con-rod on the piston.
+    pub const SIDE_FORCE: u32 = FIRST_PORT + 23;
 }
 
-pub const N_OWN: usize = 20;
+/// Integer value references of the piston's own parameters, after the film's (skirt_film::ivr).
+pub mod ivr {
+    pub const SIDE_FORCE_SOURCE: u32 = super::skirt_film::ivr::MAX_ITERATIONS + 1;
+}
+
+pub const N_OWN: usize = 21;
 
 const OWN: [Variable; N_OWN] = [
     Variable::parameter(vr::BORE, "bore", 0.096).unit("m", "mm").min(0.0).describe("Cylinder bore (gas force area)"),
@@ -85,6 +94,7 @@ const OWN: [Variable; N_OWN] = [
     Variable::parameter(vr::TOLERANCE, "tolerance", 1e-8).unit("m", "um").min(0.0).describe("Local error allowed per internal step at the skirt edges (velocity: tolerance/max_step)"),
     Variable::parameter(vr::MAX_STEP, "max_step", 2e-5).si("s").min(1e-9).describe("Largest internal step of the secondary motion"),
     Variable::parameter(vr::MIN_STEP, "min_step", 1e-10).si("s").min(0.0).describe("Smallest internal step before the motion is declared unresolvable"),
+    Variable::integer_parameter(ivr::SIDE_FORCE_SOURCE, "side_force_source", 0).min(0.0).max(1.0).describe("Con-rod's lateral force on the pin: 0 the massless two-force member's -tan(conrod_angle) x axial force (no crank model connected), 1 the side_force input, held over the step (a crank train's, with the con-rod's mass and inertia)"),
 ];
 
 /// The parameter rows, first in the PistonSkirt table: the piston's, then the film's.
@@ -146,6 +156,8 @@ pub struct SkirtedPiston {
     pub state: SecondaryState,
     crankcase_pressure: f64,
     liner_temperature: f64,
+    /// Whether the con-rod's lateral force on the pin is an input (`side_force_source` 1).
+    side_force_input: bool,
     /// The internal steps and film evaluations of the last `advance`.
     pub last_report: StepReport,
 }
@@ -218,8 +230,13 @@ impl SkirtedPiston {
         if !(liner_temperature.is_finite() && liner_temperature > 0.0) {
             return Err(format!("liner_temperature must be finite and > 0 K, got {liner_temperature}"));
         }
+        let side_force_input = match v.integer(ivr::SIDE_FORCE_SOURCE) {
+            0 => false,
+            1 => true,
+            other => return Err(format!("side_force_source must be 0 (the massless con-rod's) or 1 (the side_force input), got {other}")),
+        };
         let state = motion.state_at(v.real(vr::INITIAL_ECCENTRICITY_TOP), v.real(vr::INITIAL_ECCENTRICITY_BOTTOM));
-        Ok(SkirtedPiston { motion, film, step_loads: None, solved: None, state, crankcase_pressure, liner_temperature, last_report: StepReport::default() })
+        Ok(SkirtedPiston { motion, film, step_loads: None, solved: None, state, crankcase_pressure, liner_temperature, side_force_input, last_report: StepReport::default() })
     }
 
     /// The state as numbers: the mechanical state (position, velocity, proposed step, the kept
@@ -281,9 +298,11 @@ impl SkirtedPiston {
     }
 
     /// What the skirt sees: the primary motion and gas pressure, with its own crankcase pressure
-    /// and liner temperature.
-    pub fn primary(&self, piston_velocity: f64, piston_acceleration: f64, conrod_angle: f64, cylinder_pressure: f64, liner: [f64; 2]) -> Primary {
+    /// and liner temperature, and the con-rod's lateral force on the pin where that is an input
+    /// (`side_force_source` 1; else it is the massless rod's and `side_force` is not read).
+    pub fn primary(&self, piston_velocity: f64, piston_acceleration: f64, conrod_angle: f64, cylinder_pressure: f64, liner: [f64; 2], side_force: f64) -> Primary {
         Primary {
+            side_force: self.side_force_input.then_some(side_force),
             piston_velocity,
             piston_acceleration,
             conrod_angle,
@@ -351,7 +370,7 @@ mod tests {
 
     fn primary(s: &SkirtedPiston, n: usize) -> Primary {
         let a = n as f64 * 0.05;
-        s.primary(8.0 * a.sin(), -2e4 * a.cos(), 0.2 * a.sin(), 101325.0 + 3e6 * (-a * a).exp(), [0.0, 0.0])
+        s.primary(8.0 * a.sin(), -2e4 * a.cos(), 0.2 * a.sin(), 101325.0 + 3e6 * (-a * a).exp(), [0.0, 0.0], 0.0)
     }
 
     const STEP: f64 = 2e-5;

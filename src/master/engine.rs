@@ -356,14 +356,25 @@ pub fn write(report: &Report, system: &System, loaded: &Loaded, run: &Run, out: 
 }
 
 /// How far one run's last-cycle figures are from a reference's (both reports of the same system).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Comparison {
     /// |P − P_ref| / P_ref of the total cycle-mean friction power.
     pub total_power_error: f64,
     /// The largest of the same per conjunction.
     pub conjunction_power_error: f64,
-    /// The largest |h_min − h_min,ref| / h_min,ref over every film output.
+    /// The largest |h_min − h_min,ref| / h_min,ref over every film output the reference keeps
+    /// open (h_min,ref > 0).
     pub film_error: f64,
+    /// The largest film (m) the run reports where the reference's is closed (0: the surfaces in
+    /// contact, as the skirt and ring FMUs report interference), 0 where there is none: a
+    /// relative error has no meaning there.
+    pub closed_film: f64,
+    /// |P − P_ref| / P_ref of each conjunction, in the reference's order.
+    pub conjunction_errors: Vec<(String, f64)>,
+    /// The total's error over the conjunctions whose films the reference keeps open: a closed
+    /// film (a rigid skirt on the liner) is outside its model, and its error need not fall
+    /// smoothly with the step.
+    pub open_power_error: f64,
 }
 
 impl Report {
@@ -374,21 +385,30 @@ impl Report {
 
     pub fn compare(&self, reference: &Report) -> Result<Comparison, String> {
         let relative = |a: f64, b: f64| (a - b).abs() / b.abs();
-        let mut conjunction_power_error = 0.0f64;
-        let mut film_error = 0.0f64;
+        let (mut film_error, mut closed_film) = (0.0f64, 0.0f64);
+        let mut conjunction_errors = Vec::new();
+        let (mut open, mut open_ref) = (0.0, 0.0);
         for r in &reference.conjunctions {
             let c = self
                 .conjunctions
                 .iter()
                 .find(|c| c.name == r.name)
                 .ok_or_else(|| format!("the run has no conjunction '{}' of the reference", r.name))?;
-            conjunction_power_error = conjunction_power_error.max(relative(c.mean_power, r.mean_power));
+            conjunction_errors.push((r.name.clone(), relative(c.mean_power, r.mean_power)));
+            if r.min_films.iter().all(|(_, h)| *h > 0.0) {
+                (open, open_ref) = (open + c.mean_power, open_ref + r.mean_power);
+            }
             for (name, h_ref) in &r.min_films {
                 let (_, h) = c.min_films.iter().find(|(n, _)| n == name).ok_or_else(|| format!("'{}' has no film '{name}'", c.name))?;
-                film_error = film_error.max(relative(*h, *h_ref));
+                if *h_ref > 0.0 {
+                    film_error = film_error.max(relative(*h, *h_ref));
+                } else {
+                    closed_film = closed_film.max(*h);
+                }
             }
         }
-        Ok(Comparison { total_power_error: relative(self.total_power(), reference.total_power()), conjunction_power_error, film_error })
+        let conjunction_power_error = conjunction_errors.iter().map(|(_, e)| *e).fold(0.0, f64::max);
+        Ok(Comparison { total_power_error: relative(self.total_power(), reference.total_power()), conjunction_power_error, film_error, closed_film, conjunction_errors, open_power_error: relative(open, open_ref) })
     }
 }
 

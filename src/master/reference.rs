@@ -276,12 +276,14 @@ impl Engine {
             row.extend(bearing(&b.state));
             row.extend(b.journal.position);
         }
+        // The films as the skirt and ring FMUs report them: never below 0 (a film in
+        // interference is 0, the FMU's warning gives the overlap).
         if let Some(k) = &self.skirt {
-            row.extend([k.loads.power_loss, k.loads.friction_force, k.loads.min_film_thrust, k.loads.min_film_antithrust]);
+            row.extend([k.loads.power_loss, k.loads.friction_force, k.loads.min_film_thrust.max(0.0), k.loads.min_film_antithrust.max(0.0)]);
         }
         if let Some(r) = &self.rings {
             row.extend([r.outputs.power_loss, r.outputs.friction_force]);
-            row.extend(r.outputs.rings.iter().map(|x| x.min_film));
+            row.extend(r.outputs.rings.iter().map(|x| x.min_film.max(0.0)));
         }
         row
     }
@@ -310,10 +312,11 @@ impl Engine {
 }
 
 impl Skirt {
-    /// What the skirt sees of the crank train at its state (the liner held still).
+    /// What the skirt sees of the crank train at its state (the liner held still), with the
+    /// crank train's side force where the skirt's set takes it (`side_force_source` 1).
     fn primary(&self, train: &CrankTrain, s: &CrankState, f: &Feedback) -> Primary {
         let o = train.outputs(s, f);
-        self.piston.primary(o.piston_velocity, o.piston_acceleration, o.conrod_angle, o.cylinder_pressure, [0.0; 2])
+        self.piston.primary(o.piston_velocity, o.piston_acceleration, o.conrod_angle, o.cylinder_pressure, [0.0; 2], o.side_force)
     }
 }
 

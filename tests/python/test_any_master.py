@@ -102,9 +102,26 @@ def runs(request, tmp_path_factory):
     return engine, default, plain, cosim
 
 
+def skirt_roughness(engine):
+    """The composite roughness σ of the engine system's skirt set (m)."""
+    ssv = (SYSTEMS / f"{engine}_skirt.ssv").read_text()
+    return float(re.search(r'name="roughness"[^>]*><ssv:Real value="([^"]+)"', ssv).group(1))
+
+
 def compare(engine, default, other, who):
+    """Powers within POWER_BOUND and films within FILM_BOUND of the default run's. A film the
+    default run closes (0: the E6's rigid skirt on the liner in the intake stroke, issue 22) has
+    no relative error: the other master's must close too, below 0.5 σ, where the rough-film
+    model ends and the FMU warns."""
     lines, failed = [], []
     for name, reference in default.items():
+        if reference == 0.0:
+            assert name.startswith("skirt."), f"{engine}: {name} closes, which no bundled film but the skirt's does"
+            limit = 0.5 * skirt_roughness(engine)
+            lines.append(f"{name} {other[name]:.6g} vs {reference:.6g} (closed: below {limit:.3g})")
+            if not other[name] < limit:
+                failed.append(lines[-1])
+            continue
         bound = POWER_BOUND if name.endswith("power_loss") else FILM_BOUND
         error = abs(other[name] - reference) / abs(reference)
         lines.append(f"{name} {other[name]:.6g} vs {reference:.6g} ({error:.2e})")

@@ -45,10 +45,9 @@ def engine_bus():
             ("crank", "crankpin_relative_speed", "big_end", "journal_speed"),
             ("big_end", "friction_torque", "crank", "crankpin_friction_torque")}
     # The piston's primary motion and the gas pressure drive the skirt and the rings; their
-    # friction acts back on the piston. DESIGN.md also names the crank train's side_force as a
-    # skirt input "used when connected, as in every bundled system": no bundled system connects it
-    # yet; the two side forces are issue 22's to reconcile, and this list follows the systems there.
-    for p in ("piston_position", "piston_velocity", "piston_acceleration", "conrod_angle", "cylinder_pressure"):
+    # friction acts back on the piston. The crank train's side_force is the skirt's input "used
+    # when connected, as in every bundled system" (DESIGN.md; issue 22: one side force).
+    for p in ("piston_position", "piston_velocity", "piston_acceleration", "conrod_angle", "cylinder_pressure", "side_force"):
         bus.add(("crank", p, "skirt", p))
     bus.add(("skirt", "friction_force", "crank", "piston_friction_force"))
     for p in ("piston_position", "piston_velocity", "cylinder_pressure"):
@@ -76,3 +75,16 @@ def test_the_system_wires_the_engine_bus(engine):
     for a, out, b, inp in wired:
         assert kinds[FMU_OF[a]].get(out) == "output", f"{engine}: {a}.{out} is not an output of {FMU_OF[a]}"
         assert kinds[FMU_OF[b]].get(inp) == "input", f"{engine}: {b}.{inp} is not an input of {FMU_OF[b]}"
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_the_skirt_takes_the_side_force_it_is_wired_to(engine):
+    """A connected side_force moves the skirt only with side_force_source = 1 (else the skirt uses
+    the massless con-rod's and ignores the input): every system's skirt set says 1."""
+    root = ET.parse(SYSTEMS / f"{engine}.ssd").getroot()
+    [skirt] = [c for c in root.iter(f"{SSD}Component") if c.get("name") == "skirt"]
+    [binding] = list(skirt.iter(f"{SSD}ParameterBinding"))
+    ssv = ET.parse(SYSTEMS / binding.get("source")).getroot()
+    values = {p.get("name"): p for p in ssv.iter("{http://ssp-standard.org/SSP1/SystemStructureParameterValues}Parameter")}
+    [integer] = list(values["side_force_source"])
+    assert integer.tag.endswith("Integer") and integer.get("value") == "1", f"{engine}: {binding.get('source')}"

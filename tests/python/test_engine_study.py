@@ -44,25 +44,43 @@ def test_the_reference_is_converged(study):
     assert film < 0.25 * smallest["film_error"], (film, smallest)
 
 
+def open_conjunctions(comments):
+    """The conjunctions whose every film the reference keeps open (a film it closes prints as
+    0.000 µm: the E6's rigid skirt on the liner in the gas-exchange strokes, issue 22)."""
+    films = dict(re.findall(r"^# reference (\w+): [\d.]+ W \(half step [\d.]+ W\); (.*)$", "\n".join(comments), re.M))
+    assert films, comments
+    return [c for c, text in films.items() if all(float(h) > 0.0 for h in re.findall(r" ([\d.]+) / [\d.]+ µm", text))]
+
+
 def test_cosimulation_converges_to_the_reference_at_first_order(study):
     """For both algorithms the errors in cycle-mean friction power fall as the macro step halves,
-    by a factor within [1.5, 3] (first order: 2; measured 1.6–2.0)."""
-    _, table = study
+    by a factor within [1.5, 3] (first order: 2; measured 1.6–2.0): the total over the
+    conjunctions whose films stay open, and the largest of theirs (the rings). The E6 skirt,
+    driven by the crank train's side force since issue 22, closes its film on the liner for some
+    12° of the intake stroke, outside its rigid model's validity (the FMU says so with
+    fmi2Warning), and there its error does not fall smoothly with the step (0.69 %, 0.60 %, 0.25 %
+    at 0.5°, 1°, 2° with its own steps of at most 1°): it is bounded by the next test instead."""
+    comments, table = study
+    open_ = open_conjunctions(comments)
+    assert sorted(open_) == ["big_end", "main1", "main2", "rings"], open_
     for algorithm in ["gauss-seidel", "jacobi"]:
         rows = sorted((r for r in table if r["algorithm"] == algorithm), key=lambda r: float(r["step_deg"]))
         assert [float(r["step_deg"]) for r in rows] == [0.5, 1.0, 2.0]
-        for key in ["total_power_error", "conjunction_power_error"]:
-            e = [float(r[key]) for r in rows]
+        series = {"open_power_error": [float(r["open_power_error"]) for r in rows],
+                  "largest open conjunction": [max(float(r[f"{c}_power_error"]) for c in open_) for r in rows]}
+        for key, e in series.items():
             for fine, coarse in zip(e, e[1:]):
                 assert 1.5 < coarse / fine < 3.0, f"{algorithm} {key}: {e}"
 
 
 def test_the_default_settings_keep_the_error_under_one_percent(study):
-    """The bundled settings (Gauss–Seidel, 2 deg, the skirt one step per macro step): total
-    friction power within 1 % of the reference (the acceptance; measured 1.5e-3), every
-    conjunction within 1 % (4.7e-3, the rings); minimum films within 1 % (2.9e-3; the bound was
-    2 % while the default ran at 1° with a coarser skirt reference, which resolved its film only
-    to 2.9e-3)."""
+    """The bundled settings (Gauss–Seidel, 2 deg, the skirt two steps per macro step): total
+    friction power within 1 % of the reference (the acceptance; measured 1.7e-3), every
+    conjunction within 1 % (4.7e-3, the rings; the skirt 2.5e-3), every film the reference keeps
+    open within 1 % (3.1e-3; the bound was 2 % while the default ran at 1° with a coarser skirt
+    reference, which resolved its film only to 2.9e-3). Where the reference closes a film (the
+    skirt on the liner, reported as 0), the run's must close too: below half the E6 skirt's
+    composite roughness of 0.5 µm, where the rough-film model ends (measured 0)."""
     _, table = study
     ssd = (REPO / "fmu" / "systems" / "ricardo_e6.ssd").read_text()
     master = re.search(r'<tribodyn:Master algorithm="([\w-]+)" step="([\d.e+-]+)"', ssd)
@@ -73,3 +91,4 @@ def test_the_default_settings_keep_the_error_under_one_percent(study):
     assert float(row["total_power_error"]) < 0.01
     assert float(row["conjunction_power_error"]) < 0.01
     assert float(row["film_error"]) < 0.01
+    assert float(row["closed_film_m"]) < 0.5 * 0.5e-6

@@ -93,7 +93,8 @@ def test_the_summary_agrees_with_the_recorded_power(default_run):
 
 def test_the_state_is_periodic_after_four_cycles(default_run):
     """Each conjunction's mean friction power changes by under 1 % from the third cycle to the
-    fourth (measured 8e-5 to 1.8e-4, the skirt the largest): the start-up transient of the floating crankshaft
+    fourth (measured 8e-5 to 4.9e-3, the skirt the largest: its contact with the liner in the intake
+    stroke, issue 22, widens over the first cycles, 3, 5, 7 and 7 macro steps): the start-up transient of the floating crankshaft
     (released centred in its bearings) and of the piston's secondary motion has died out."""
     _, _, data = default_run
     before, last = last_cycles(data, 2)
@@ -177,19 +178,53 @@ def test_every_engine_system_has_every_conjunction(engine):
         assert (SYSTEMS / binding.get("source")).is_file(), f"{name}: {binding.get('source')}"
 
 
-@pytest.mark.parametrize("engine", ["honda_crf450r_4250", "honda_crf450r_6250", "liner_vibration_gasoline", "research_diesel"])
-def test_every_bundled_engine_runs_to_a_periodic_state(engine, tmp_path):
+OTHER_ENGINES = ["honda_crf450r_4250", "honda_crf450r_6250", "liner_vibration_gasoline", "research_diesel"]
+
+
+@pytest.fixture(scope="module")
+def engine_runs(tmp_path_factory, default_run):
+    """Each bundled engine system's default experiment (four cycles) with its report, run once
+    for the tests below: engine → (stdout, the recorded columns). The E6 is the default run."""
+    runs = {"ricardo_e6": (default_run[1], default_run[2])}
+
+    def run(engine):
+        if engine not in runs:
+            out = tmp_path_factory.mktemp(engine)
+            proc = subprocess.run([str(TRIBODYN), "simulate", str(SYSTEMS / f"{engine}.ssd"), "--output", str(out / "run.csv"),
+                                   "--report", str(out / "report")], cwd=REPO, capture_output=True, text=True, timeout=300)
+            assert proc.returncode == 0, proc.stderr
+            runs[engine] = (proc.stdout, read_csv(out / "run.csv"))
+        return runs[engine]
+    return run
+
+
+@pytest.mark.parametrize("engine", OTHER_ENGINES)
+def test_every_bundled_engine_runs_to_a_periodic_state(engine, engine_runs):
     """Each bundled engine system runs its default experiment (four cycles) and ends periodic:
     every conjunction's mean power changes by under 1e-3 over the last cycle (these run at
     prescribed speed, so the change is what is left of the start-up transients of the bearings,
     the skirt's secondary motion and the ring films: measured ≤ 2e-8)."""
-    out = tmp_path / "run.csv"
-    proc = subprocess.run([str(TRIBODYN), "simulate", str(SYSTEMS / f"{engine}.ssd"), "--output", str(out),
-                           "--report", str(tmp_path / "report")], cwd=REPO, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
-    changes = re.findall(r"^\s+(main1|main2|big_end|skirt|rings)\s+[\d.]+\s+[\d.]+\s+[\d.]+%\s+(\S+)", proc.stdout, re.M)
-    assert sorted(c for c, _ in changes) == sorted(CONJUNCTIONS), proc.stdout
-    assert all(abs(float(c)) < 1e-3 for _, c in changes), proc.stdout
+    stdout, _ = engine_runs(engine)
+    changes = re.findall(r"^\s+(main1|main2|big_end|skirt|rings)\s+[\d.]+\s+[\d.]+\s+[\d.]+%\s+(\S+)", stdout, re.M)
+    assert sorted(c for c, _ in changes) == sorted(CONJUNCTIONS), stdout
+    assert all(abs(float(c)) < 1e-3 for _, c in changes), stdout
+
+
+@pytest.mark.parametrize("engine", ["ricardo_e6", *OTHER_ENGINES])
+def test_skirt_and_crank_train_carry_one_side_force(engine, engine_runs):
+    """Issue 22: the side force the skirt's secondary motion takes (pin_side_force, the con-rod's
+    lateral force on the pin) is the crank train's side_force (Newton–Euler, the con-rod with its
+    mass and inertia) over the last cycle of every bundled engine. The master hands the skirt the
+    crank train's output of the same communication point, so they agree to rounding; 1e-9 of the
+    peak is checked (the issue asks 2 %: the massless con-rod the skirt used before was off by
+    30 %, 4.5 %, 14 %, 4.8 % and 21 % of the peak on the E6, the CRF450R at 4250 and 6250 rpm,
+    the gasoline engine and the Diesel; measured now 1.2e-13 of the peak on the E6, 0 on the
+    others)."""
+    _, data = engine_runs(engine)
+    [mask] = last_cycles(data, 1)
+    crank, skirt = data["crank.side_force"][mask], data["skirt.pin_side_force"][mask]
+    peak = np.abs(crank).max()
+    assert np.abs(skirt - crank).max() <= 1e-9 * peak, (engine, np.abs(skirt - crank).max() / peak)
 
 
 STEP = 2e-5  # exact on libcosim's nanosecond grid
@@ -301,16 +336,19 @@ def test_crf450r_system_conrod_vertical_and_side_load_after_the_pressure_peak(tm
 # build must not move them. Last-cycle mean friction power per conjunction (W, the report's
 # figure at full precision) and outputs at the end of the run, as the CSV holds them. A change
 # of the physics that moves them updates them here and says why in its commit.
-TODAYS_CYCLE_POWER = {"main1": 87.69562792648266, "main2": 97.60449703686054, "big_end": 78.55025912615191,
-                      "skirt": 34.408525358027376, "rings": 112.77653345659424}
-TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.6751558749122846e-05,
-                       "big_end.min_film_thickness": 9.68913998838574e-06,
-                       "skirt.min_film_thrust": 0.00013004412794790347,
-                       "rings.ring1_min_film": 9.554668642450327e-07,
-                       "crank.crank_speed": 188.54374555925938}
+TODAYS_CYCLE_POWER = {"main1": 87.69249703366388, "main2": 97.59882615365244, "big_end": 78.54386249213054,
+                      "skirt": 40.0641099733284, "rings": 112.77374122766973}
+TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.67576345273328e-05,
+                       "big_end.min_film_thickness": 9.69595424215575e-06,
+                       "skirt.min_film_thrust": 7.509875994932399e-05,
+                       "rings.ring1_min_film": 9.562552402590645e-07,
+                       "crank.crank_speed": 188.54057361664306}
 # Moved by issue 18: the big end is loaded along the crank-pin load's rate over each macro step
 # (it held the load, a first-order error): its power 78.898 -> 78.550 W, against 78.52 W that
 # the held load converges to at finer steps; the rest follows through the friction torque (1e-7).
+# Moved by issue 22: the skirt takes the crank train's side force (the con-rod with its mass and
+# inertia) instead of the massless rod's, in two steps per macro step: its power 34.409 -> 40.064 W,
+# the rest through the piston friction the crank train feels (main1 -3.6e-5, the rings -2.5e-5).
 
 
 def test_the_shipped_binaries_give_todays_results(default_run):

@@ -71,7 +71,7 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
     skirt_values = dict(engine_set(f"{engine}_piston_skirt"), **dict(skirt_overrides))
     skirt = simulate_fmu(str(skirt_fmu), start_time=0.0, stop_time=stop, step_size=interval,
                          output_interval=interval, start_values=skirt_values, input=table,
-                         output=SKIRT_OUTPUTS + ["side_force", "liner_oscillator_displacement"])
+                         output=SKIRT_OUTPUTS + ["pin_side_force", "liner_oscillator_displacement"])
     assert len(skirt) == len(crank)
     cycle = crank["time"] >= math.radians(lead_deg) / omega - 1e-12
     for name in SKIRT_OUTPUTS:
@@ -103,7 +103,7 @@ def test_crf450r_driven_by_the_crank_train_stays_on_the_thrust_side_with_small_t
     assert tilt.max() < 0.1, tilt.max()
     peak = np.abs(crank["side_force"][cycle]).max()
     held = cycle[1:]
-    assert np.abs(skirt["side_force"][1:][held] - crank["side_force"][:-1][held]).max() < 0.15 * peak
+    assert np.abs(skirt["pin_side_force"][1:][held] - crank["side_force"][:-1][held]).max() < 0.15 * peak
 
 
 def test_crf450r_at_6250_rpm_bears_on_the_thrust_side_with_small_tilt(skirt_fmu):
@@ -153,7 +153,7 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # share of the axial force; both are far below 2 % of the peak. Row i of the skirt holds
     # the inputs of row i − 1.
     held = cycle[1:]
-    assert np.abs(skirt["side_force"][1:][held] - side[:-1][held]).max() < 0.02 * peak
+    assert np.abs(skirt["pin_side_force"][1:][held] - side[:-1][held]).max() < 0.02 * peak
     assert 1.2e3 < peak < 1.8e3, peak
 
 
@@ -166,7 +166,7 @@ def test_the_motored_ricardo_e6_side_force_peaks_near_the_papers_300_n(skirt_fmu
     # con-rod's balance of the CrankTrain outputs, as above: this checks the load case, not a
     # fitted constant.
     crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6", crank_overrides={"pressure_model": 2}.items())
-    peak = np.abs(skirt["side_force"][cycle]).max()
+    peak = np.abs(skirt["pin_side_force"][cycle]).max()
     assert crank["cylinder_pressure"][cycle].max() < 25e5, crank["cylinder_pressure"][cycle].max()
     assert 225.0 < peak < 375.0, peak
 

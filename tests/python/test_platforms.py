@@ -117,7 +117,7 @@ EXPERIMENTS = {
         settings={"profile_table": "skirt_profile_crf450r.csv", "piston_velocity": 6.0,
                   "piston_acceleration": -2000.0, "conrod_angle": 0.12, "cylinder_pressure": 2.0e6},
         outputs=["friction_force", "eccentricity_top", "eccentricity_bottom", "min_film_thrust",
-                 "min_film_antithrust", "power_loss", "side_force"]),
+                 "min_film_antithrust", "power_loss", "pin_side_force"]),
     "JournalBearing": dict(
         step=1e-4, steps=20, bitwise=True,
         settings={"model": 1, "journal_x": 12e-6, "journal_y": -6e-6, "journal_vx": 1e-3,

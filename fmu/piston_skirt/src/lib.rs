@@ -16,9 +16,10 @@ use tribodyn::physics::skirt::SkirtLoads;
 /// the liner at once; the con-rod angle and the accelerations act through the motion only).
 const DIRECT: &[u32] = &[vr::PISTON_VELOCITY, vr::CYLINDER_PRESSURE, vr::LINER_DISPLACEMENT, vr::LINER_VELOCITY];
 /// The side force also follows the con-rod angle and the primary acceleration.
-const SIDE: &[u32] = &[vr::PISTON_VELOCITY, vr::PISTON_ACCELERATION, vr::CONROD_ANGLE, vr::CYLINDER_PRESSURE, vr::LINER_DISPLACEMENT, vr::LINER_VELOCITY];
+/// (With `side_force_source` 1 it is the `side_force` input; the table lists every input it may follow.)
+const SIDE: &[u32] = &[vr::PISTON_VELOCITY, vr::PISTON_ACCELERATION, vr::CONROD_ANGLE, vr::CYLINDER_PRESSURE, vr::LINER_DISPLACEMENT, vr::LINER_VELOCITY, vr::SIDE_FORCE];
 
-const N_PORTS: usize = 23;
+const N_PORTS: usize = 24;
 
 const PORTS: [Variable; N_PORTS] = [
     Variable::input(vr::PISTON_POSITION, "piston_position", 0.1).unit("m", "mm").describe("Height of the gudgeon-pin axis above the crank axis (not used by the present film: it carries no axial liner profile)"),
@@ -42,8 +43,9 @@ const PORTS: [Variable; N_PORTS] = [
     Variable::output(vr::POWER_LOSS, "power_loss").si("W").depends_on(DIRECT).describe("Power dissipated in the skirt conjunction"),
     Variable::output(vr::SLAP_ENERGY, "slap_energy").si("J").depends_on(DIRECT).describe("Kinetic energy of the secondary motion relative to the liner"),
     Variable::output(vr::LINER_FORCE, "liner_force").si("N").depends_on(DIRECT).describe("Lateral force of the skirt on the liner, + thrust"),
-    Variable::output(vr::SIDE_FORCE, "side_force").si("N").depends_on(SIDE).describe("Lateral force of the con-rod on the pin (two-force member), + thrust"),
+    Variable::output(vr::PIN_SIDE_FORCE, "pin_side_force").si("N").depends_on(SIDE).describe("Lateral force of the con-rod on the pin that the motion took (side_force_source: the massless two-force member's or the side_force input), + thrust"),
     Variable::output(vr::LINER_OWN_DISPLACEMENT, "liner_oscillator_displacement").unit("m", "um").depends_on(DIRECT).describe("Displacement of the built-in liner oscillator (liner_mass > 0), + thrust"),
+    Variable::input(vr::SIDE_FORCE, "side_force", 0.0).si("N").describe("Lateral force of the con-rod on the piston, + thrust (a crank train's side_force); used with side_force_source = 1, held over the step"),
 ];
 
 static VARIABLES: [Variable; N_OWN + film::N + N_PORTS] = concat::<{ N_OWN + film::N }, N_PORTS, { N_OWN + film::N + N_PORTS }>(PARAMETERS, PORTS);
@@ -52,7 +54,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "PistonSkirt",
     model_name: "PistonSkirt",
     description: "Piston secondary motion with skirt-liner lubrication: primary kinematics and gas pressure in, friction, side forces and films out",
-    version: "0.6.0",
+    version: "0.7.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02823529411764706, step_size: 2e-5 },
     documentation: include_str!("../documentation.html"),
@@ -88,7 +90,7 @@ impl PistonSkirt {
             (vr::POWER_LOSS, l.power_loss),
             (vr::SLAP_ENERGY, o.slap_energy),
             (vr::LINER_FORCE, o.liner_force),
-            (vr::SIDE_FORCE, o.side_force),
+            (vr::PIN_SIDE_FORCE, o.side_force),
             (vr::LINER_OWN_DISPLACEMENT, o.liner_displacement),
         ];
         for (r, x) in outputs {
@@ -103,6 +105,7 @@ impl PistonSkirt {
             v.real(vr::CONROD_ANGLE),
             v.real(vr::CYLINDER_PRESSURE),
             [v.real(vr::LINER_DISPLACEMENT), v.real(vr::LINER_VELOCITY)],
+            v.real(vr::SIDE_FORCE),
         )
     }
 }

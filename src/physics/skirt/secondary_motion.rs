@@ -24,6 +24,11 @@
 //! Moments are positive in the sense of increasing β (src/physics/skirt/mod.rs). So
 //!   M q̈ = G(q, q̇),  M = [[m_p + m_n, m_p (ζ_g + tan φ y_G)], [m_p ζ_g, I_P]],
 //!   G = (F_s − tan φ F_ax, M_s + e_p F_g + m_p y_G (z̈ + g)).
+//! A crank train that integrates the con-rod with its own mass and inertia (Newton–Euler, as
+//! src/physics/crank/kinematics.rs does) knows Q_y better than the massless member: given from
+//! outside (`Primary::side_force`), Q_y is held over the step and enters G as it is,
+//!   M = [[m_p + m_n, m_p ζ_g], [m_p ζ_g, I_P]],  G = (F_s + Q_y, M_s + e_p F_g + m_p y_G (z̈ + g)),
+//! so the skirt carries the one side force the crank train reports.
 //! The skirt loads depend on the position relative to the liner; the liner is either moved by
 //! inputs only or, with liner_mass > 0, also by its own mass–spring–damper driven by the film's
 //! reaction (the liner-vibration paper): m_l ẍ_l + c_l ẋ_l + k_l x_l = −F_s.
@@ -115,6 +120,9 @@ pub struct Primary {
     pub liner_velocity: f64,
     /// K
     pub liner_temperature: f64,
+    /// Q_y, the con-rod's lateral force on the pin (+ thrust), given from outside (a crank
+    /// train's); `None`: the massless two-force member's −tan φ (F_ax + m_p y_G β̈).
+    pub side_force: Option<f64>,
 }
 
 /// State: piston (y, β), the built-in liner x_l, their rates; the step the error control
@@ -193,7 +201,8 @@ pub struct SecondaryOutputs {
     pub slap_energy: f64,
     /// Lateral force of the skirt on the liner (+ thrust, N).
     pub liner_force: f64,
-    /// Lateral force of the con-rod on the pin, Q_y, at the state's accelerations (N).
+    /// Lateral force of the con-rod on the pin, Q_y (N): the one given, else the massless
+    /// rod's at the state's accelerations.
     pub side_force: f64,
     /// Built-in liner displacement (m).
     pub liner_displacement: f64,
@@ -264,6 +273,7 @@ impl Primary {
             ("cylinder_pressure", self.cylinder_pressure),
             ("liner_displacement", self.liner_displacement),
             ("liner_velocity", self.liner_velocity),
+            ("side_force", self.side_force.unwrap_or(0.0)),
         ];
         for (name, v) in all {
             if !v.is_finite() {
@@ -375,11 +385,12 @@ impl SecondaryMotion {
         let yg = s.cog_offset - s.pin_offset;
         let zg = s.cog_above_pin;
         let ip = s.piston_inertia + s.piston_mass * (zg * zg + yg * yg);
-        let tan = p.conrod_angle.tan();
+        // The massless rod's Q_y carries −tan φ m_p y_G β̈ (module documentation); a given one, none.
+        let rod = if p.side_force.is_some() { 0.0 } else { p.conrod_angle.tan() * yg };
         let liner = if self.liner.mass > 0.0 { self.liner.mass } else { 1.0 };
         Matrix3::new(
             s.piston_mass + s.pin_mass,
-            s.piston_mass * (zg + tan * yg),
+            s.piston_mass * (zg + rod),
             0.0,
             s.piston_mass * zg,
             ip,
@@ -398,8 +409,9 @@ impl SecondaryMotion {
         let inertia = p.piston_acceleration + s.gravity;
         let f_ax = fg + loads.friction - (s.piston_mass + s.pin_mass) * inertia;
         let liner = if self.liner.mass > 0.0 { -loads.force - self.liner.damping * v[2] - self.liner.stiffness * x[2] } else { 0.0 };
+        let rod = p.side_force.unwrap_or(-p.conrod_angle.tan() * f_ax);
         Vector3::new(
-            loads.force - p.conrod_angle.tan() * f_ax,
+            loads.force + rod,
             loads.moment + s.pin_offset * fg + s.piston_mass * yg * inertia,
             liner,
         )
@@ -807,12 +819,12 @@ impl SecondaryMotion {
         let slap = 0.5 * s.pin_mass * u * u
             + 0.5 * s.piston_mass * ((u + s.cog_above_pin * w).powi(2) + (yg * w).powi(2))
             + 0.5 * s.piston_inertia * w * w;
-        // Q_y at the accelerations of this state: M q̈ = G.
-        let m = self.mass_matrix(p);
-        let g = self.forces(&x, &v, p, &(&loads).into());
-        let acc = m.lu().solve(&g).unwrap_or_else(Vector3::zeros);
-        let f_ax = self.gas_force(p) + loads.friction_force - (s.piston_mass + s.pin_mass) * (p.piston_acceleration + s.gravity);
-        let side = -p.conrod_angle.tan() * (f_ax + s.piston_mass * yg * acc[1]);
+        let side = p.side_force.unwrap_or_else(|| {
+            // The massless rod's Q_y at the accelerations of this state: M q̈ = G.
+            let acc = self.mass_matrix(p).lu().solve(&self.forces(&x, &v, p, &(&loads).into())).unwrap_or_else(Vector3::zeros);
+            let f_ax = self.gas_force(p) + loads.friction_force - (s.piston_mass + s.pin_mass) * (p.piston_acceleration + s.gravity);
+            -p.conrod_angle.tan() * (f_ax + s.piston_mass * yg * acc[1])
+        });
         Ok(SecondaryOutputs {
             loads,
             eccentricity_top: pos.e_top,
@@ -827,13 +839,15 @@ impl SecondaryMotion {
     }
 
     /// The static side load and moment the piston puts on the skirt film at rest (ÿ = β̈ = 0):
-    /// the film must carry F_s = tan φ F_ax and M_s = −e_p F_g − m_p y_G (z̈ + g), friction aside.
+    /// the film must carry F_s = −Q_y (tan φ F_ax for the massless rod) and
+    /// M_s = −e_p F_g − m_p y_G (z̈ + g), friction aside.
     pub fn static_load(&self, p: &Primary) -> (f64, f64) {
         let s = &self.piston;
         let fg = self.gas_force(p);
         let inertia = p.piston_acceleration + s.gravity;
         let f_ax = fg - (s.piston_mass + s.pin_mass) * inertia;
-        (p.conrod_angle.tan() * f_ax, -s.pin_offset * fg - s.piston_mass * (s.cog_offset - s.pin_offset) * inertia)
+        let side = p.side_force.map_or(p.conrod_angle.tan() * f_ax, |q| -q);
+        (side, -s.pin_offset * fg - s.piston_mass * (s.cog_offset - s.pin_offset) * inertia)
     }
 }
 
@@ -926,6 +940,7 @@ pub(crate) mod tests {
             liner_displacement: 0.0,
             liner_velocity: 0.0,
             liner_temperature: 383.15,
+            side_force: None,
         }
     }
 
@@ -967,21 +982,25 @@ pub(crate) mod tests {
     }
 
     /// Quasi-static equilibrium with the spring pads, written independently: the pads carry
-    /// F_s = −k(e_t + e_b), M_s = −k(a e_t − b e_b); at rest F_s + S = 0 with S = −tan φ F_ax
-    /// the rod's lateral force, and M_s + M_ext = 0 — a 2×2 linear system, solved by Cramer.
+    /// F_s = −k(e_t + e_b), M_s = −k(a e_t − b e_b); at rest F_s + S = 0 with S the rod's
+    /// lateral force on the pin — the massless rod's −tan φ F_ax, or one given from outside
+    /// (here 1.3 times that plus 200 N, so the two cannot be mistaken) — and M_s + M_ext = 0: a
+    /// 2×2 linear system, solved by Cramer.
     #[test]
     fn a_constant_side_load_settles_where_the_film_balances_it_and_the_moment_vanishes() {
         let pis = piston();
         let (a, b) = (pis.pin_to_skirt_top, pis.skirt_length - pis.pin_to_skirt_top);
         let k = 2e7;
-        for (pressure, angle, accel) in [(30e5, 0.1, -2000.0), (60e5, -0.15, 1500.0), (1e5, 0.2, 3000.0)] {
-            let p = primary(pressure, angle, accel);
-            let m = motion(pis, 1e-10, 1e-4);
-            let mut film = SpringPads { stiffness: k, damping: 2e3, above: a, below: b };
+        let cases: [(f64, f64, f64); 3] = [(30e5, 0.1, -2000.0), (60e5, -0.15, 1500.0), (1e5, 0.2, 3000.0)];
+        for ((pressure, angle, accel), given) in cases.iter().flat_map(|&c| [(c, false), (c, true)]) {
             let area = std::f64::consts::PI * pis.bore.powi(2) / 4.0;
             let fg = -(pressure - 1e5) * area;
             let f_ax = fg - (pis.piston_mass + pis.pin_mass) * (accel + 9.81);
-            let side = -angle.tan() * f_ax; // Q_y on the pin
+            let massless = -angle.tan() * f_ax; // Q_y on the pin
+            let side = if given { 1.3 * massless + 200.0 } else { massless };
+            let p = Primary { side_force: given.then_some(side), ..primary(pressure, angle, accel) };
+            let m = motion(pis, 1e-10, 1e-4);
+            let mut film = SpringPads { stiffness: k, damping: 2e3, above: a, below: b };
             let m_ext = pis.pin_offset * fg + pis.piston_mass * (pis.cog_offset - pis.pin_offset) * (accel + 9.81);
             // k(e_t + e_b) = side, k(a e_t − b e_b) = m_ext.
             let det = -k * k * b - k * k * a;
@@ -1001,6 +1020,44 @@ pub(crate) mod tests {
             assert!((o.loads.force - fs).abs() < 1e-6 * fs.abs().max(1.0), "F {} vs {fs}", o.loads.force);
             assert!((o.loads.moment - ms).abs() < 1e-6 * ms.abs().max(1e-3), "M {} vs {ms}", o.loads.moment);
             assert!(o.slap_energy < 1e-12, "at rest: {}", o.slap_energy);
+            // At rest the rod's force the model reports is the one the film balances.
+            assert!((o.side_force - side).abs() < 1e-6 * side.abs(), "Q_y {} vs {side}", o.side_force);
+        }
+    }
+
+    /// With the rod's force given, the lateral momentum of piston and pin, (m_p + m_n) ẏ + m_p ζ_g β̇,
+    /// changes by the film's force plus that force and nothing else (the massless rod's Q_y
+    /// would add −tan φ m_p y_G β̈): over each fixed step the velocities' backward Euler makes
+    /// Δp = h (F_s + Q_y) at the step's end. A piston whose centre of mass lies off the pin
+    /// (y_G = −0.57 mm) at a large con-rod angle, tilting as it slaps: the two forms differ by
+    /// m_p tan φ y_G Δβ̇, at its largest 2.2e-3 and 7.2e-3 of Δp in the two cases (measured).
+    /// The pads are linear, so the Newton linearisation carries their force to the step's end
+    /// exactly and the balance holds to rounding (measured 8e-15): 1e-12 is checked.
+    #[test]
+    fn a_given_side_force_changes_the_lateral_momentum_by_itself_and_the_film_force() {
+        let pis = piston();
+        let (a, b) = (pis.pin_to_skirt_top, pis.skirt_length - pis.pin_to_skirt_top);
+        let h = 2e-6;
+        for (q, angle) in [(400.0, 0.25), (-900.0, -0.2)] {
+            let p = Primary { side_force: Some(q), ..primary(40e5, angle, 5000.0) };
+            let m = fixed_steps(pis, h);
+            let mut film = SpringPads { stiffness: 3e6, damping: 50.0, above: a, below: b };
+            let mut s = m.state_at(0.0, 0.0);
+            let momentum = |s: &SecondaryState| (pis.piston_mass + pis.pin_mass) * s.velocity[0] + pis.piston_mass * pis.cog_above_pin * s.velocity[1];
+            let mut tilt_change = 0.0_f64;
+            for _ in 0..40 {
+                let before = momentum(&s);
+                let tilt_rate = s.velocity[1];
+                m.advance(&mut film, &mut s, &p, h).unwrap();
+                let o = m.outputs(&mut film, &s, &p, None).unwrap();
+                let expected = h * (o.loads.force + q);
+                let change = momentum(&s) - before;
+                assert!((change - expected).abs() < 1e-12 * expected.abs(), "Δp {change:e} vs h (F_s + Q_y) {expected:e}");
+                assert_eq!(o.side_force, q);
+                tilt_change = tilt_change.max((pis.piston_mass * angle.tan() * (pis.cog_offset - pis.pin_offset) * (s.velocity[1] - tilt_rate) / expected).abs());
+            }
+            // The massless rod's term the test would see, relative to Δp, at its largest.
+            assert!(tilt_change > 1e-3, "the tilt term m_p tan φ y_G Δβ̇ is {tilt_change:e} of Δp: the test cannot tell the forms apart");
         }
     }
 
