@@ -126,6 +126,28 @@ def test_the_bearings_keep_a_film(default_run):
     assert data["big_end.friction_coefficient"][mask].max() < 0.08
 
 
+def test_the_e6_skirt_touches_the_liner_only_where_the_con_rod_throws_it(default_run):
+    """Issue 22's finding. With the crank train's side force, the 2 kg con-rod's inertia pushes the
+    piston at up to 480 N in the gas-exchange strokes (the massless rod's balance gave 125 N): the
+    rigid skirt, tilting across its 100 µm clearance, sets its lower edge on the thrust side of the
+    liner in the intake stroke. Over the last cycle the film is below half the composite
+    roughness (0.25 µm, where the FMU warns) only between 100° and 130° after gas-exchange TDC
+    (measured 466°–478° of the cycle), at intake pressure (below 1.5 bar), with the anti-thrust
+    film open (above 20 µm); the summary counts those steps as outside the model's validity. The
+    in-process reference closes the same film (tests/python/test_engine_study.py), so it is the
+    model's physics, not the coupling."""
+    _, stdout, data = default_run
+    [mask] = last_cycles(data, 1)
+    angle = np.degrees(data["crank.cycle_angle"][mask])
+    closed = data["skirt.min_film_thrust"][mask] < 0.25e-6
+    assert closed.any(), "the E6 skirt no longer touches the liner: update this test and issue 22's note"
+    assert np.all((angle[closed] > 460.0) & (angle[closed] < 490.0)), angle[closed]
+    assert data["crank.cylinder_pressure"][mask][closed].max() < 1.5e5
+    assert data["skirt.min_film_antithrust"][mask][closed].min() > 20e-6
+    assert np.abs(data["crank.side_force"][mask][angle > 360.0]).max() < 500.0
+    assert re.search(r"^  skirt: \d+ of 1440 steps outside the model's validity", stdout, re.M), stdout
+
+
 def parameters(path):
     root = ET.parse(path).getroot()
     out = {}
