@@ -91,12 +91,15 @@ fn a_failed_compliant_step_retries_from_the_film_it_started_from() {
     let info = tribodyn::fmi2::ModelInfo { variables: &PARAMETERS, ..*PistonSkirt::info() };
     set.apply(&info, &mut v).unwrap();
     v.integers[film::ivr::COMPLIANCE as usize] = 1;
+    // The steps were recorded with the massless con-rod's side force (the system's set now takes
+    // the crank train's, which the recording does not hold).
+    v.integers[tribodyn::fmus::piston_skirt::ivr::SIDE_FORCE_SOURCE as usize] = 0;
     let mut piston = SkirtedPiston::new(&v, &Context { resources: None }).unwrap();
     let (step, inputs, state) = recorded_steps();
     assert_eq!(inputs.len(), 20);
     piston.set_state_values(&state).unwrap();
     for (n, k) in inputs.iter().enumerate() {
-        let p = piston.primary(k[0], k[1], k[2], k[3], [0.0, 0.0]);
+        let p = piston.primary(k[0], k[1], k[2], k[3], [0.0, 0.0], 0.0);
         let o = piston.advance(&p, step).unwrap_or_else(|e| panic!("step {}: {e}", 765 + n));
         assert!(o.loads.min_film_thrust > 0.0, "step {}: {:?}", 765 + n, o.loads);
     }
