@@ -35,8 +35,9 @@ enum Target {
 }
 
 const ENGINES: [(&str, Target); 5] = [
-    // 30 N·m load plus about 3 N·m of friction (assumed); peak at 15° (assumed).
-    ("ricardo_e6", Target::Torque(33.0, 15.0 * PI / 180.0)),
+    // 30 N·m load plus about 3 N·m of friction (assumed); the peak at 11° after firing TDC, where
+    // the paper puts its peak combustion force (issue 22; 15°, assumed, before).
+    ("ricardo_e6", Target::Torque(33.0, 11.0 * PI / 180.0)),
     // The paper: 80 bar at 23° (4250 rpm) and 92 bar at 15° (6250 rpm).
     ("honda_crf450r_4250", Target::Peak(80e5, 23.0 * PI / 180.0)),
     ("honda_crf450r_6250", Target::Peak(92e5, 15.0 * PI / 180.0)),
