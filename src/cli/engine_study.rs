@@ -50,12 +50,13 @@ fn engine_study(path: &Path, reference_deg: f64, steps_deg: &[f64], algorithms: 
         h_ref, run.wall_seconds, check.total_power_error, check.conjunction_power_error, check.film_error, check.closed_film);
     let fine_report = Report::new(&system, &loaded, &fine)?;
     for (c, f) in reference.conjunctions.iter().zip(&fine_report.conjunctions) {
-        let films: Vec<String> = c.min_films.iter().zip(&f.min_films).map(|((n, a), (_, b))| format!("{n} {:.3} / {:.3} µm", a * 1e6, b * 1e6)).collect();
+        let range = |h: f64| if c.keeps_film(h) { String::new() } else { format!(" (below its model's range, {:.3} µm)", c.film_floor * 1e6) };
+        let films: Vec<String> = c.min_films.iter().zip(&f.min_films).map(|((n, a), (_, b))| format!("{n} {:.3} / {:.3} µm{}", a * 1e6, b * 1e6, range(*a))).collect();
         println!("# reference {}: {:.4} W (half step {:.4} W); {}", c.name, c.mean_power, f.mean_power, films.join(", "));
     }
     println!("# reference total friction power {:.4} W", reference.total_power());
-    // Then the film the run keeps where the reference's closes (m), the total's error over the
-    // conjunctions the reference keeps open, and each conjunction's error.
+    // Then the film the run keeps where the reference's is below its model's range (m), the
+    // total's error over the conjunctions the reference keeps within it, and each conjunction's.
     let each: Vec<String> = reference.conjunctions.iter().map(|c| format!(",{}_power_error", c.name)).collect();
     println!("algorithm,step_deg,step_s,total_power_error,conjunction_power_error,film_error,wall_s,rtf,closed_film_m,open_power_error{}", each.concat());
     for a in algorithms {

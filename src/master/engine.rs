@@ -73,6 +73,10 @@ pub struct Conjunction {
     pub fmep: f64,
     /// Thinnest film over the cycle, per film output.
     pub min_films: Vec<(String, f64)>,
+    /// The film below which the conjunction's model has left its range: half the composite
+    /// roughness of a rough film (skirt, rings: `contact::FIT_MIN_H`, where they warn), 0 for
+    /// the smooth bearing films.
+    pub film_floor: f64,
     /// Bearings: the range of the friction coefficient over the cycle.
     pub friction_coefficient: Option<(f64, f64)>,
 }
@@ -217,6 +221,10 @@ impl Report {
                     Ok((f, rows.iter().map(|r| r[i]).fold(f64::INFINITY, f64::min)))
                 })
                 .collect::<Result<Vec<_>, String>>()?;
+            let film_floor = match kind {
+                Kind::Skirt | Kind::Rings => crate::physics::film::contact::FIT_MIN_H * parameter(system, loaded, &c.name, "roughness")?,
+                Kind::Bearing | Kind::BearingOrbit => 0.0,
+            };
             let friction_coefficient = match kind {
                 Kind::Bearing | Kind::BearingOrbit => {
                     let i = column(run, &format!("{}.friction_coefficient", c.name))?;
@@ -231,6 +239,7 @@ impl Report {
                 previous_mean_power: before.map_or(f64::NAN, |w| window_mean(run, power, w)),
                 fmep: mean_power * cycle_time / displacement,
                 min_films,
+                film_floor,
                 friction_coefficient,
             });
         }
@@ -363,18 +372,25 @@ pub struct Comparison {
     /// The largest of the same per conjunction.
     pub conjunction_power_error: f64,
     /// The largest |h_min − h_min,ref| / h_min,ref over every film output the reference keeps
-    /// open (h_min,ref > 0).
+    /// within its model's range (h_min,ref at or above the conjunction's `film_floor`).
     pub film_error: f64,
-    /// The largest film (m) the run reports where the reference's is closed (0: the surfaces in
-    /// contact, as the skirt and ring FMUs report interference), 0 where there is none: a
-    /// relative error has no meaning there.
+    /// The largest film (m) the run reports where the reference's is below its model's range
+    /// (below 0.5 σ, or closed: 0, as the skirt and ring FMUs report interference), 0 where
+    /// there is none: a relative error there measures the model's edge, not the coupling.
     pub closed_film: f64,
     /// |P − P_ref| / P_ref of each conjunction, in the reference's order.
     pub conjunction_errors: Vec<(String, f64)>,
-    /// The total's error over the conjunctions whose films the reference keeps open: a closed
-    /// film (a rigid skirt on the liner) is outside its model, and its error need not fall
-    /// smoothly with the step.
+    /// The total's error over the conjunctions whose films the reference keeps within their
+    /// model's range: a film below it (a rigid skirt on the liner) is outside its model, and its
+    /// error need not fall smoothly with the step.
     pub open_power_error: f64,
+}
+
+impl Conjunction {
+    /// Whether a film h lies within the conjunction's model (at or above `film_floor`, and open).
+    pub fn keeps_film(&self, h: f64) -> bool {
+        h > 0.0 && h >= self.film_floor
+    }
 }
 
 impl Report {
@@ -395,12 +411,12 @@ impl Report {
                 .find(|c| c.name == r.name)
                 .ok_or_else(|| format!("the run has no conjunction '{}' of the reference", r.name))?;
             conjunction_errors.push((r.name.clone(), relative(c.mean_power, r.mean_power)));
-            if r.min_films.iter().all(|(_, h)| *h > 0.0) {
+            if r.min_films.iter().all(|(_, h)| r.keeps_film(*h)) {
                 (open, open_ref) = (open + c.mean_power, open_ref + r.mean_power);
             }
             for (name, h_ref) in &r.min_films {
                 let (_, h) = c.min_films.iter().find(|(n, _)| n == name).ok_or_else(|| format!("'{}' has no film '{name}'", c.name))?;
-                if *h_ref > 0.0 {
+                if r.keeps_film(*h_ref) {
                     film_error = film_error.max(relative(*h, *h_ref));
                 } else {
                     closed_film = closed_film.max(*h);

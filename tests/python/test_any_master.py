@@ -109,16 +109,15 @@ def skirt_roughness(engine):
 
 
 def compare(engine, default, other, who):
-    """Powers within POWER_BOUND and films within FILM_BOUND of the default run's. A film the
-    default run closes (0: the E6's rigid skirt on the liner in the intake stroke, issue 22) has
-    no relative error: the other master's must close too, below 0.5 σ, where the rough-film
-    model ends and the FMU warns."""
+    """Powers within POWER_BOUND and films within FILM_BOUND of the default run's. A skirt film
+    the default run puts below 0.5 σ, where the rough-film model ends and the FMU warns (the E6's
+    rigid skirt on the liner in the intake stroke, issue 22), has no meaningful relative error:
+    the other master's must be below 0.5 σ too."""
     lines, failed = [], []
     for name, reference in default.items():
-        if reference == 0.0:
-            assert name.startswith("skirt."), f"{engine}: {name} closes, which no bundled film but the skirt's does"
-            limit = 0.5 * skirt_roughness(engine)
-            lines.append(f"{name} {other[name]:.6g} vs {reference:.6g} (closed: below {limit:.3g})")
+        limit = 0.5 * skirt_roughness(engine) if name.startswith("skirt.min_film") else 0.0
+        if reference < limit:
+            lines.append(f"{name} {other[name]:.6g} vs {reference:.6g} (below 0.5 σ = {limit:.3g}: must be too)")
             if not other[name] < limit:
                 failed.append(lines[-1])
             continue

@@ -37,7 +37,9 @@ PEAK_TARGETS = {
     "liner_vibration_gasoline": (50e5, 12.0),  # assumed in the set
     "research_diesel": (70e5, 8.0),       # assumed in the set
 }
-E6_MEAN_TORQUE, E6_PEAK_DEG = 33.0, 15.0
+# The E6: 33 N·m mean indicated torque (30 N·m load and 3 N·m friction, assumed), the peak at
+# 11° after firing TDC where the paper puts its peak combustion force (issue 22).
+E6_MEAN_TORQUE, E6_PEAK_DEG = 33.0, 11.0
 # The calibration (physics::crank::cylinder_pressure::calibrate) stops at 1e-7 relative in the peak
 # pressure and 1e-6 rad in its angle; the .ssv holds its results to 17 digits.
 CALIBRATION_REL, CALIBRATION_RAD = 1e-7, 1e-6

@@ -45,21 +45,23 @@ def test_the_reference_is_converged(study):
 
 
 def open_conjunctions(comments):
-    """The conjunctions whose every film the reference keeps open (a film it closes prints as
-    0.000 µm: the E6's rigid skirt on the liner in the gas-exchange strokes, issue 22)."""
+    """The conjunctions whose every film the reference keeps within its model's range (a film
+    below half the composite roughness, or closed, is marked "below its model's range": the E6's
+    rigid skirt on the liner in the intake stroke, issue 22)."""
     films = dict(re.findall(r"^# reference (\w+): [\d.]+ W \(half step [\d.]+ W\); (.*)$", "\n".join(comments), re.M))
     assert films, comments
-    return [c for c, text in films.items() if all(float(h) > 0.0 for h in re.findall(r" ([\d.]+) / [\d.]+ µm", text))]
+    return [c for c, text in films.items() if "below its model's range" not in text]
 
 
 def test_cosimulation_converges_to_the_reference_at_first_order(study):
     """For both algorithms the errors in cycle-mean friction power fall as the macro step halves,
     by a factor within [1.5, 3] (first order: 2; measured 1.6–2.0): the total over the
-    conjunctions whose films stay open, and the largest of theirs (the rings). The E6 skirt,
-    driven by the crank train's side force since issue 22, closes its film on the liner for some
-    12° of the intake stroke, outside its rigid model's validity (the FMU says so with
-    fmi2Warning), and there its error does not fall smoothly with the step (0.69 %, 0.60 %, 0.25 %
-    at 0.5°, 1°, 2° with its own steps of at most 1°): it is bounded by the next test instead."""
+    conjunctions whose films stay within their models' range, and the largest of theirs (the
+    rings; measured 1.6–2.1). The E6 skirt, driven by the crank train's side force since issue 22,
+    sets its lower edge on the liner for some 12° of the intake stroke, below half its composite
+    roughness, outside its rigid model's range (the FMU says so with fmi2Warning), and there its
+    error does not fall smoothly with the step (Gauss–Seidel: 0.24 %, 0.47 %, 0.057 % at 0.5°, 1°,
+    2° with its own steps of at most 1°): it is bounded by the next test instead."""
     comments, table = study
     open_ = open_conjunctions(comments)
     assert sorted(open_) == ["big_end", "main1", "main2", "rings"], open_
@@ -75,12 +77,13 @@ def test_cosimulation_converges_to_the_reference_at_first_order(study):
 
 def test_the_default_settings_keep_the_error_under_one_percent(study):
     """The bundled settings (Gauss–Seidel, 2 deg, the skirt two steps per macro step): total
-    friction power within 1 % of the reference (the acceptance; measured 1.7e-3), every
-    conjunction within 1 % (4.7e-3, the rings; the skirt 2.5e-3), every film the reference keeps
-    open within 1 % (3.1e-3; the bound was 2 % while the default ran at 1° with a coarser skirt
-    reference, which resolved its film only to 2.9e-3). Where the reference closes a film (the
-    skirt on the liner, reported as 0), the run's must close too: below half the E6 skirt's
-    composite roughness of 0.5 µm, where the rough-film model ends (measured 0)."""
+    friction power within 1 % of the reference (the acceptance; measured 1.5e-3), every
+    conjunction within 1 % (5.0e-3, the rings; the skirt 5.7e-4), every film the reference keeps
+    within its model's range within 1 % (7.6e-3; the bound was 2 % while the default
+    ran at 1° with a coarser skirt reference, which resolved its film only to 2.9e-3). Where the
+    reference's film is below that range (the skirt on the liner), the run's must be too: below
+    half the E6 skirt's composite roughness of 0.5 µm, where the rough-film model ends (measured
+    0.058 µm against the reference's 0)."""
     _, table = study
     ssd = (REPO / "fmu" / "systems" / "ricardo_e6.ssd").read_text()
     master = re.search(r'<tribodyn:Master algorithm="([\w-]+)" step="([\d.e+-]+)"', ssd)

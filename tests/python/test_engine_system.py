@@ -358,19 +358,21 @@ def test_crf450r_system_conrod_vertical_and_side_load_after_the_pressure_peak(tm
 # build must not move them. Last-cycle mean friction power per conjunction (W, the report's
 # figure at full precision) and outputs at the end of the run, as the CSV holds them. A change
 # of the physics that moves them updates them here and says why in its commit.
-TODAYS_CYCLE_POWER = {"main1": 87.69249703366388, "main2": 97.59882615365244, "big_end": 78.54386249213054,
-                      "skirt": 40.0641099733284, "rings": 112.77374122766973}
-TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.67576345273328e-05,
-                       "big_end.min_film_thickness": 9.69595424215575e-06,
-                       "skirt.min_film_thrust": 7.509875994932399e-05,
-                       "rings.ring1_min_film": 9.562552402590645e-07,
-                       "crank.crank_speed": 188.54057361664306}
+TODAYS_CYCLE_POWER = {"main1": 88.36749970981283, "main2": 98.10395193128024, "big_end": 79.3462036685387,
+                      "skirt": 39.98628035528199, "rings": 112.86494139938532}
+TODAYS_FINAL_VALUES = {"main1.min_film_thickness": 1.4864762627445818e-05,
+                       "big_end.min_film_thickness": 8.057824828472422e-06,
+                       "skirt.min_film_thrust": 7.489214086403283e-05,
+                       "rings.ring1_min_film": 7.49742569245013e-07,
+                       "crank.crank_speed": 188.54664597649688}
 # Moved by issue 18: the big end is loaded along the crank-pin load's rate over each macro step
 # (it held the load, a first-order error): its power 78.898 -> 78.550 W, against 78.52 W that
 # the held load converges to at finer steps; the rest follows through the friction torque (1e-7).
 # Moved by issue 22: the skirt takes the crank train's side force (the con-rod with its mass and
 # inertia) instead of the massless rod's, in two steps per macro step: its power 34.409 -> 40.064 W,
-# the rest through the piston friction the crank train feels (main1 -3.6e-5, the rings -2.5e-5).
+# the rest through the piston friction the crank train feels (main1 -3.6e-5, the rings -2.5e-5);
+# then the pressure peak at the paper's 11° (15° before, the same mean indicated torque): every
+# conjunction, the skirt 39.986 W, the total 416.67 -> 418.67 W.
 
 
 def test_the_shipped_binaries_give_todays_results(default_run):
