@@ -3,6 +3,7 @@
 //! FMUs and the orbit integrator see one type.
 
 pub mod finite;
+pub mod frame;
 pub mod orbit;
 pub mod short;
 
