@@ -1,6 +1,7 @@
 //! The parameters and ports JournalBearing and JournalBearingOrbit share, and the film they make.
 
 use crate::fmi2::{Values, Variable};
+use crate::physics::bearing::frame::bush_reaction;
 use crate::physics::bearing::BearingFilm;
 use crate::physics::bearing::orbit::{Journal, Orbit};
 use crate::physics::bearing::finite::{Cavitation, FiniteBearing, Supply, DEFAULT_N_AXIAL, DEFAULT_N_CIRCUMFERENTIAL};
@@ -113,6 +114,25 @@ pub const fn ports(base: u32) -> [Variable; 18] {
 
 pub fn write_ports(values: &mut Values, base: u32, s: &BearingState) {
     for (k, x) in s.port_values().into_iter().enumerate() {
+        values.set_real(base + k as u32, x);
+    }
+}
+
+/// The 3 reactions on the bush, consecutive from `base`: `bush_force_x`, `bush_force_y`,
+/// `bush_torque` (physics::bearing::frame, (3)).
+pub const fn reactions(base: u32) -> [Variable; 3] {
+    [
+        Variable::output(base, "bush_force_x").si("N").describe("Film (and contact) force on the bush, x: -force_x (Newton's third law)"),
+        Variable::output(base + 1, "bush_force_y").si("N").describe("Film (and contact) force on the bush, y: -force_y"),
+        Variable::output(base + 2, "bush_torque").si("N.m").describe("Film torque on the bush about the bush centre: -(friction_torque + e x F), e the journal centre minus the bush centre, F = (force_x, force_y)"),
+    ]
+}
+
+/// The reactions on the bush from the journal's force and torque in `s`, `e` = journal centre −
+/// bush centre in the frame of the force; both bearing FMUs write them so.
+pub fn write_reactions(values: &mut Values, base: u32, s: &BearingState, e: [f64; 2]) {
+    let r = bush_reaction(s, e);
+    for (k, x) in [r.force[0], r.force[1], r.torque].into_iter().enumerate() {
         values.set_real(base + k as u32, x);
     }
 }

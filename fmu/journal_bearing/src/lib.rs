@@ -1,11 +1,13 @@
-//! The JournalBearing FMU: a hydrodynamic journal bearing as a force element. Journal kinematics
-//! in, film forces, friction and linearised coefficients out (ports as in DESIGN.md). The film
-//! model is chosen by `model`: the short bearing, or the finite-length Reynolds solution with
-//! Swift–Stieber or mass-conserving cavitation.
+//! The JournalBearing FMU: a hydrodynamic journal bearing as a force element. Journal and bush
+//! kinematics in (user's frame), film forces, friction, linearised coefficients and the
+//! reactions on the bush out (ports as in DESIGN.md). The film model is chosen by `model`: the
+//! short bearing, or the finite-length Reynolds solution with Swift–Stieber or mass-conserving
+//! cavitation; it is solved in the bush frame (physics::bearing::frame).
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, ValueRef, Values, Variable};
-use tribodyn::fmus::bearing::{self, ports, write_ports, PARAMETERS};
+use tribodyn::fmus::bearing::{self, ports, reactions, write_ports, write_reactions, PARAMETERS};
+use tribodyn::physics::bearing::frame::BushMotion;
 use tribodyn::physics::bearing::BearingFilm;
 use tribodyn::physics::bearing::short::{BearingState, JournalKinematics};
 
@@ -25,15 +27,33 @@ pub mod vr {
     pub const DAMPING_XX: u32 = FORCE_X + 14;
     /// `evaluated_x`, `_y`, `_vx`, `_vy`: the journal motion the outputs hold at.
     pub const EVALUATED_X: u32 = FORCE_X + 18;
+    /// Appended in 0.4.0: the bush's motion (inputs), then the reactions on it (outputs).
+    pub const BUSH_X: u32 = FORCE_X + 22;
+    pub const BUSH_Y: u32 = FORCE_X + 23;
+    pub const BUSH_VX: u32 = FORCE_X + 24;
+    pub const BUSH_VY: u32 = FORCE_X + 25;
+    pub const BUSH_ANGLE: u32 = FORCE_X + 26;
+    pub const BUSH_FORCE_X: u32 = FORCE_X + 27;
+    pub const BUSH_FORCE_Y: u32 = FORCE_X + 28;
 }
 
 const INPUTS: [Variable; 6] = [
-    Variable::input(vr::JOURNAL_X, "journal_x", 0.0).unit("m", "um").nominal(1e-5).describe("Journal centre x relative to the bush centre, bush frame"),
-    Variable::input(vr::JOURNAL_Y, "journal_y", 0.0).unit("m", "um").nominal(1e-5).describe("Journal centre y relative to the bush centre, bush frame"),
-    Variable::input(vr::JOURNAL_VX, "journal_vx", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Journal centre velocity dx/dt"),
-    Variable::input(vr::JOURNAL_VY, "journal_vy", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Journal centre velocity dy/dt"),
+    Variable::input(vr::JOURNAL_X, "journal_x", 0.0).unit("m", "um").nominal(1e-5).describe("Journal centre x, user frame (relative to the bush centre, bush frame, with the bush inputs at 0)"),
+    Variable::input(vr::JOURNAL_Y, "journal_y", 0.0).unit("m", "um").nominal(1e-5).describe("Journal centre y, user frame"),
+    Variable::input(vr::JOURNAL_VX, "journal_vx", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Journal centre velocity dx/dt, user frame"),
+    Variable::input(vr::JOURNAL_VY, "journal_vy", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Journal centre velocity dy/dt, user frame"),
     Variable::input(vr::JOURNAL_SPEED, "journal_speed", 188.49555921538757).unit("rad/s", "rpm").describe("Journal angular speed, positive from x to y"),
-    Variable::input(vr::BUSH_SPEED, "bush_speed", 0.0).unit("rad/s", "rpm").describe("Bush angular speed, positive from x to y"),
+    Variable::input(vr::BUSH_SPEED, "bush_speed", 0.0).unit("rad/s", "rpm").describe("Bush angular speed, positive from x to y; the rate of bush_angle"),
+];
+
+/// The bush's motion in the user's frame (physics::bearing::frame); at 0 the user's frame is
+/// the bush frame with the bush centre at its origin, as before 0.4.0.
+const BUSH: [Variable; 5] = [
+    Variable::input(vr::BUSH_X, "bush_x", 0.0).unit("m", "um").nominal(1e-5).describe("Bush centre x, user frame"),
+    Variable::input(vr::BUSH_Y, "bush_y", 0.0).unit("m", "um").nominal(1e-5).describe("Bush centre y, user frame"),
+    Variable::input(vr::BUSH_VX, "bush_vx", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Bush centre velocity dx/dt, user frame"),
+    Variable::input(vr::BUSH_VY, "bush_vy", 0.0).unit("m/s", "mm/s").nominal(1e-3).describe("Bush centre velocity dy/dt, user frame"),
+    Variable::input(vr::BUSH_ANGLE, "bush_angle", 0.0).unit("rad", "deg").describe("Orientation of the bush frame (its x axis, groove_angle and the film grid) in the user frame, from x towards y; its rate is bush_speed"),
 ];
 
 /// The journal motion at which force and coefficients were evaluated: the inputs the outputs
@@ -47,13 +67,16 @@ const EVALUATED: [Variable; 4] = [
     Variable::output(vr::EVALUATED_X + 3, "evaluated_vy").unit("m/s", "mm/s").describe("journal_vy at which the force and coefficients hold"),
 ];
 
-static VARIABLES: [Variable; 49] = concat::<45, 4, 49>(concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X)), EVALUATED);
+static VARIABLES: [Variable; 57] = concat::<54, 3, 57>(
+    concat::<49, 5, 54>(concat::<45, 4, 49>(concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X)), EVALUATED), BUSH),
+    reactions(vr::BUSH_FORCE_X),
+);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearing",
     model_name: "JournalBearing",
     description: "Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out",
-    version: "0.3.0",
+    version: "0.4.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -66,23 +89,35 @@ pub struct JournalBearing {
     max_film_step: f64,
 }
 
-fn kinematics(values: &Values) -> JournalKinematics {
-    JournalKinematics {
+/// The journal (user frame) and the bush.
+fn kinematics(values: &Values) -> (JournalKinematics, BushMotion) {
+    let journal = JournalKinematics {
         x: values.real(vr::JOURNAL_X),
         y: values.real(vr::JOURNAL_Y),
         vx: values.real(vr::JOURNAL_VX),
         vy: values.real(vr::JOURNAL_VY),
         journal_speed: values.real(vr::JOURNAL_SPEED),
         bush_speed: values.real(vr::BUSH_SPEED),
-    }
+    };
+    let bush = BushMotion {
+        x: values.real(vr::BUSH_X),
+        y: values.real(vr::BUSH_Y),
+        vx: values.real(vr::BUSH_VX),
+        vy: values.real(vr::BUSH_VY),
+        angle: values.real(vr::BUSH_ANGLE),
+    };
+    (journal, bush)
 }
 
-/// The film's ports and the journal motion they were evaluated at.
-fn write_outputs(values: &mut Values, s: &BearingState, k: &JournalKinematics) {
-    write_ports(values, vr::FORCE_X, s);
+/// The film's ports (turned to the user frame), the journal motion they were evaluated at and
+/// the reactions on the bush; `s` is the film's state in the bush frame.
+fn write_outputs(values: &mut Values, s: &BearingState, k: &JournalKinematics, bush: &BushMotion) {
+    let s = bush.state_in_user_frame(s, k.bush_speed);
+    write_ports(values, vr::FORCE_X, &s);
     for (i, x) in [k.x, k.y, k.vx, k.vy].into_iter().enumerate() {
         values.set_real(vr::EVALUATED_X + i as u32, x);
     }
+    write_reactions(values, vr::BUSH_FORCE_X, &s, bush.offset(k));
 }
 
 impl Model for JournalBearing {
@@ -92,26 +127,27 @@ impl Model for JournalBearing {
 
     fn new(values: &Values, _context: &Context) -> Result<Self, String> {
         let mut film = bearing::film(values)?;
-        film.initialise(&kinematics(values))?;
+        let (k, bush) = kinematics(values);
+        film.initialise(&bush.journal_in_bush_frame(&k))?;
         Ok(JournalBearing { film, max_film_step: bearing::max_film_step(values)? })
     }
 
     fn evaluate(&mut self, values: &mut Values, _time: f64) -> Result<(), ModelError> {
-        let k = kinematics(values);
-        let s = self.film.evaluate(&k)?;
-        write_outputs(values, &s, &k);
+        let (k, bush) = kinematics(values);
+        let s = self.film.evaluate(&bush.journal_in_bush_frame(&k))?;
+        write_outputs(values, &s, &k, &bush);
         Ok(())
     }
 
     /// The inputs are held over the step; only the mass-conserving film has a history to carry.
     fn do_step(&mut self, values: &mut Values, _time: f64, step: f64) -> Result<(), ModelError> {
-        let k = kinematics(values);
+        let (k, bush) = kinematics(values);
         if self.film.carries_state() {
             // More film steps than one call may take: a step to retry shorter.
             BearingFilm::film_steps(step, self.max_film_step).map_err(ModelError::Discard)?;
         }
-        let s = self.film.advance(&k, step, self.max_film_step)?;
-        write_outputs(values, &s, &k);
+        let s = self.film.advance(&bush.journal_in_bush_frame(&k), step, self.max_film_step)?;
+        write_outputs(values, &s, &k, &bush);
         Ok(())
     }
 
@@ -128,22 +164,31 @@ impl Model for JournalBearing {
     }
 
     /// The forces' derivatives with respect to the journal position and velocity are the
-    /// stiffness and damping coefficients the film just computed (analytic for the short
-    /// bearing, the exact Jacobian of the discrete film for the finite ones):
-    /// ∂F_i/∂x_j = −K_ij, ∂F_i/∂v_j = −C_ij.
+    /// stiffness and damping coefficients the film just computed, turned to the user frame
+    /// (analytic for the short bearing, the exact Jacobian of the discrete film for the finite
+    /// ones): ∂F_i/∂x_j = −K_ij, ∂F_i/∂v_j = −C_ij. The film sees j − b and v_j − v_b, so the
+    /// bush's position and velocity enter with +K, +C; the reactions −F with the signs turned.
     fn partial_derivative(&self, values: &Values, unknown: ValueRef, known: ValueRef) -> Option<f64> {
-        let row = match unknown {
-            vr::FORCE_X => 0,
-            vr::FORCE_Y => 1,
+        let (row, on_bush) = match unknown {
+            vr::FORCE_X => (0, false),
+            vr::FORCE_Y => (1, false),
+            vr::BUSH_FORCE_X => (0, true),
+            vr::BUSH_FORCE_Y => (1, true),
             _ => return None,
         };
-        let column = match known {
-            vr::JOURNAL_X | vr::JOURNAL_VX => 0,
-            vr::JOURNAL_Y | vr::JOURNAL_VY => 1,
+        let (column, base, of_bush) = match known {
+            vr::JOURNAL_X => (0, vr::STIFFNESS_XX, false),
+            vr::JOURNAL_Y => (1, vr::STIFFNESS_XX, false),
+            vr::JOURNAL_VX => (0, vr::DAMPING_XX, false),
+            vr::JOURNAL_VY => (1, vr::DAMPING_XX, false),
+            vr::BUSH_X => (0, vr::STIFFNESS_XX, true),
+            vr::BUSH_Y => (1, vr::STIFFNESS_XX, true),
+            vr::BUSH_VX => (0, vr::DAMPING_XX, true),
+            vr::BUSH_VY => (1, vr::DAMPING_XX, true),
             _ => return None,
         };
-        let base = if known == vr::JOURNAL_X || known == vr::JOURNAL_Y { vr::STIFFNESS_XX } else { vr::DAMPING_XX };
-        Some(-values.real(base + 2 * row + column))
+        let sign = if on_bush == of_bush { -1.0 } else { 1.0 };
+        Some(sign * values.real(base + 2 * row + column))
     }
 }
 

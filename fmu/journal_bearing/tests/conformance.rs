@@ -112,6 +112,45 @@ fn directional_derivatives_match_finite_differences() {
     assert_eq!(i.directional(&unknowns, &[lib.vr("radius")], &[1.0]).0, ERROR);
 }
 
+/// With the bush moved, moving and turned (0.4.0), the exact directional derivatives of the
+/// forces on journal and bush (the user-frame K, C of physics::bearing::frame; +K, +C for the
+/// bush's position and velocity) against central differences through the C API, at the bound
+/// of the test above (1e-5 of the column); bush_angle's column is the layer's own difference.
+#[test]
+fn directional_derivatives_with_a_moving_turned_bush() {
+    let _serial = tribodyn::master::conformance::serial();
+    let lib = library();
+    let i = Instance::initialized(lib, "directional_bush");
+    let names = ["journal_x", "journal_y", "journal_vx", "journal_vy", "bush_x", "bush_y", "bush_vx", "bush_vy", "bush_angle", "bush_speed"];
+    let ins: Vec<u32> = names.iter().map(|n| lib.vr(n)).collect();
+    let (bx, by, angle) = (2e-3, -1e-3, 2.3f64);
+    let base = vec![bx + 0.3 * C, by - 0.5 * C, 0.3, -0.2, bx, by, 0.3 + 0.02, -0.2 - 0.03, angle, 40.0];
+    assert_eq!(i.set(&ins, &base), OK);
+    let unknowns: Vec<u32> = ["force_x", "force_y", "bush_force_x", "bush_force_y"].iter().map(|n| lib.vr(n)).collect();
+    for (k, &known) in ins.iter().enumerate() {
+        let (s, d) = i.directional(&unknowns, &[known], &[1.0]);
+        assert_eq!(s, OK, "{:?}", i.log());
+        let nominal = match k { 0 | 1 | 4 | 5 => C, 2 | 3 | 6 | 7 => 1e-3, _ => 1.0 };
+        let delta = 1e-6 * nominal.max(if k == 8 || k == 9 { base[k].abs() } else { 0.0 });
+        let at = |x: f64| {
+            let mut v = base.clone();
+            v[k] = x;
+            assert_eq!(i.set(&ins, &v), OK);
+            i.get(&unknowns).1
+        };
+        let (p, m) = (at(base[k] + delta), at(base[k] - delta));
+        assert_eq!(i.set(&ins, &base), OK);
+        let scale = d.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        assert!(scale > 0.0, "d/d{}", names[k]);
+        for (j, dj) in d.iter().enumerate() {
+            let fd = (p[j] - m[j]) / (2.0 * delta);
+            assert!((dj - fd).abs() <= 1e-5 * scale, "d{}/d{}: {dj} vs {fd}", j, names[k]);
+        }
+        // Newton's third law holds for the derivatives too.
+        assert_eq!([d[2], d[3]], [-d[0], -d[1]], "d/d{}", names[k]);
+    }
+}
+
 #[test]
 fn outputs_follow_inputs_and_any_step_size_is_one_step() {
     let _serial = tribodyn::master::conformance::serial();

@@ -4,7 +4,7 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
-use tribodyn::fmus::bearing::{self, ports, write_ports, ORBIT_PARAMETERS, PARAMETERS};
+use tribodyn::fmus::bearing::{self, ports, reactions, write_ports, write_reactions, ORBIT_PARAMETERS, PARAMETERS};
 use tribodyn::physics::bearing::BearingFilm;
 use tribodyn::physics::bearing::orbit::{Drive, Film, Journal, Orbit};
 use tribodyn::physics::bearing::short::{BearingState, JournalKinematics};
@@ -26,6 +26,8 @@ pub mod vr {
     pub const LOAD_RATE_X: u32 = FORCE_X + 22;
     pub const LOAD_RATE_Y: u32 = FORCE_X + 23;
     pub const LOAD_TIME: u32 = FORCE_X + 24;
+    /// Appended in 0.5.0: the reactions on the bush.
+    pub const BUSH_FORCE_X: u32 = FORCE_X + 25;
 }
 
 const INPUTS: [Variable; 4] = [
@@ -51,16 +53,19 @@ const LOAD_RATE: [Variable; 3] = [
     Variable::input(vr::LOAD_TIME, "load_time", 0.0).si("s").describe("The time at which load and load rate hold (the sender's time: connect it with the rates)"),
 ];
 
-static VARIABLES: [Variable; 54] = concat::<51, 3, 54>(
-    concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL),
-    LOAD_RATE,
+static VARIABLES: [Variable; 57] = concat::<54, 3, 57>(
+    concat::<51, 3, 54>(
+        concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL),
+        LOAD_RATE,
+    ),
+    reactions(vr::BUSH_FORCE_X),
 );
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearingOrbit",
     model_name: "JournalBearingOrbit",
     description: "Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out",
-    version: "0.4.0",
+    version: "0.5.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -129,6 +134,8 @@ impl Model for JournalBearingOrbit {
     fn evaluate(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
         let (journal, s) = self.current(v, time)?;
         write_ports(v, vr::FORCE_X, &s);
+        // The bush centre is the origin of the orbit's frame.
+        write_reactions(v, vr::BUSH_FORCE_X, &s, journal.position);
         let outputs = [
             (vr::JOURNAL_X, journal.position[0]),
             (vr::JOURNAL_Y, journal.position[1]),
