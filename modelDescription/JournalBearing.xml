@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{90f6c3f7-94da-0d53-ed36-33b170c74024}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.3.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{4db4a759-5742-a855-a784-dab026033e9c}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.4.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -156,19 +156,19 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- Index 22 -->
-    <ScalarVariable name="journal_x" valueReference="16" description="Journal centre x relative to the bush centre, bush frame" causality="input" variability="continuous">
+    <ScalarVariable name="journal_x" valueReference="16" description="Journal centre x, user frame (relative to the bush centre, bush frame, with the bush inputs at 0)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="um" nominal="1e-5" start="0.0"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="journal_y" valueReference="17" description="Journal centre y relative to the bush centre, bush frame" causality="input" variability="continuous">
+    <ScalarVariable name="journal_y" valueReference="17" description="Journal centre y, user frame" causality="input" variability="continuous">
       <Real unit="m" displayUnit="um" nominal="1e-5" start="0.0"/>
     </ScalarVariable>
     <!-- Index 24 -->
-    <ScalarVariable name="journal_vx" valueReference="18" description="Journal centre velocity dx/dt" causality="input" variability="continuous">
+    <ScalarVariable name="journal_vx" valueReference="18" description="Journal centre velocity dx/dt, user frame" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.001" start="0.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
-    <ScalarVariable name="journal_vy" valueReference="19" description="Journal centre velocity dy/dt" causality="input" variability="continuous">
+    <ScalarVariable name="journal_vy" valueReference="19" description="Journal centre velocity dy/dt, user frame" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.001" start="0.0"/>
     </ScalarVariable>
     <!-- Index 26 -->
@@ -176,7 +176,7 @@
       <Real unit="rad/s" displayUnit="rpm" start="188.49555921538757"/>
     </ScalarVariable>
     <!-- Index 27 -->
-    <ScalarVariable name="bush_speed" valueReference="21" description="Bush angular speed, positive from x to y" causality="input" variability="continuous">
+    <ScalarVariable name="bush_speed" valueReference="21" description="Bush angular speed, positive from x to y; the rate of bush_angle" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 28 -->
@@ -267,55 +267,93 @@
     <ScalarVariable name="evaluated_vy" valueReference="43" description="journal_vy at which the force and coefficients hold" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
+    <!-- Index 50 -->
+    <ScalarVariable name="bush_x" valueReference="44" description="Bush centre x, user frame" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="um" nominal="1e-5" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 51 -->
+    <ScalarVariable name="bush_y" valueReference="45" description="Bush centre y, user frame" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="um" nominal="1e-5" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 52 -->
+    <ScalarVariable name="bush_vx" valueReference="46" description="Bush centre velocity dx/dt, user frame" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" nominal="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 53 -->
+    <ScalarVariable name="bush_vy" valueReference="47" description="Bush centre velocity dy/dt, user frame" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" nominal="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 54 -->
+    <ScalarVariable name="bush_angle" valueReference="48" description="Orientation of the bush frame (its x axis, groove_angle and the film grid) in the user frame, from x towards y; its rate is bush_speed" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 55 -->
+    <ScalarVariable name="bush_force_x" valueReference="49" description="Film (and contact) force on the bush, x: -force_x (Newton&apos;s third law)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 56 -->
+    <ScalarVariable name="bush_force_y" valueReference="50" description="Film (and contact) force on the bush, y: -force_y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 57 -->
+    <ScalarVariable name="bush_torque" valueReference="51" description="Film torque on the bush about the bush centre: -(friction_torque + e x F), e the journal centre minus the bush centre, F = (force_x, force_y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="28" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="29" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="30" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="31" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="32" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="33" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="34" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="35" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="36" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="37" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="38" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="39" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="40" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="41" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="42" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="43" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="44" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="45" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="46" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="47" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="48" dependencies="22 23 24 25 26 27"/>
-      <Unknown index="49" dependencies="22 23 24 25 26 27"/>
+      <Unknown index="28" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="29" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="30" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="31" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="32" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="33" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="34" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="35" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="36" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="37" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="38" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="39" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="40" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="41" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="42" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="43" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="44" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="45" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="46" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="47" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="48" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="49" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="55" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

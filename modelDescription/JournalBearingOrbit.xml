@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearingOrbit" guid="{14b51430-6445-71ee-8a92-16cc9b0c7cbd}" description="Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out" version="0.4.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearingOrbit" guid="{6ebcd642-7079-12c9-66c9-5bf09f418fa6}" description="Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out" version="0.5.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearingOrbit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -295,6 +295,18 @@
     <ScalarVariable name="load_time" valueReference="48" description="The time at which load and load rate hold (the sender&apos;s time: connect it with the rates)" causality="input" variability="continuous">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
+    <!-- Index 55 -->
+    <ScalarVariable name="bush_force_x" valueReference="49" description="Film (and contact) force on the bush, x: -force_x (Newton&apos;s third law)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 56 -->
+    <ScalarVariable name="bush_force_y" valueReference="50" description="Film (and contact) force on the bush, y: -force_y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 57 -->
+    <ScalarVariable name="bush_torque" valueReference="51" description="Film torque on the bush about the bush centre: -(friction_torque + e x F), e the journal centre minus the bush centre, F = (force_x, force_y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -320,6 +332,9 @@
       <Unknown index="49" dependencies="26 27 28 29 52 53 54"/>
       <Unknown index="50" dependencies="26 27 28 29 52 53 54"/>
       <Unknown index="51" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="55" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="56" dependencies="26 27 28 29 52 53 54"/>
+      <Unknown index="57" dependencies="26 27 28 29 52 53 54"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
@@ -344,6 +359,9 @@
       <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
       <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 52 53 54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -35,6 +35,10 @@ OUTPUTS = [
 ]
 # JournalBearing only: the journal motion its force and coefficients hold at.
 EVALUATED = ["evaluated_x", "evaluated_y", "evaluated_vx", "evaluated_vy"]
+# JournalBearing 0.4.0: the bush's motion (inputs, 0 by default) and the reactions on the bush
+# (outputs; JournalBearingOrbit has the reactions too).
+BUSH_INPUTS = ["bush_x", "bush_y", "bush_vx", "bush_vy", "bush_angle"]
+REACTIONS = ["bush_force_x", "bush_force_y", "bush_torque"]
 
 # fmi2Status codes (FMI 2.0 standard, fmi2FunctionTypes.h).
 FMI2_OK, FMI2_WARNING, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = range(5)
