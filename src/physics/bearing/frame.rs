@@ -336,7 +336,7 @@ mod tests {
     // of |T_j|); the bush_torque output (3) is −(T_j + e × F) exactly. Two states: the bush
     // turning at 0.3 ω (Couette-dominated T_j) and with the journal (ω_b = ω_j: no Couette, the
     // torques all pressure, e × F = −2 T_j for the short bearing); in both |e × F| is at least
-    // 10 times the tolerance, so that leaving e × F out would fail.
+    // 10 times the tolerance, so that leaving e × F out would fail. And the power balance.
     #[test]
     fn reactions_balance_the_journal() {
         for (name, mut film) in films() {
@@ -360,6 +360,11 @@ mod tests {
                 assert!(balance.abs() < tol, "{name}: {balance} (T_j {}, T_b {}, e×F {exf})", s.friction_torque, s.bush_friction_torque);
                 // So the reaction torque is the film's own bush torque to the same bound.
                 assert!((r.torque - s.bush_friction_torque).abs() < tol, "{name}");
+                // With it, the film's power loss is the power both bodies lose (no contact here),
+                // to round-off (1e-12).
+                let bodies = -(s.friction_torque * j.journal_speed + r.torque * wb)
+                    - (s.force_x * (j.vx - b.vx) + s.force_y * (j.vy - b.vy));
+                assert!((s.power_loss - bodies).abs() < 1e-12 * s.power_loss.abs(), "{name}: {} vs {bodies}", s.power_loss);
             }
         }
     }
