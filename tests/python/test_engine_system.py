@@ -93,8 +93,8 @@ def test_the_summary_agrees_with_the_recorded_power(default_run):
 
 def test_the_state_is_periodic_after_four_cycles(default_run):
     """Each conjunction's mean friction power changes by under 1 % from the third cycle to the
-    fourth (measured 8e-5 to 4.9e-3, the skirt the largest: its contact with the liner in the intake
-    stroke, issue 22, widens over the first cycles, 3, 5, 7 and 7 macro steps): the start-up transient of the floating crankshaft
+    fourth (measured 8e-5 to 3.6e-3, the skirt the largest: its contact with the liner in the intake
+    stroke, issue 22, widens over the first cycles, 1, 7, 7 and 6 macro steps): the start-up transient of the floating crankshaft
     (released centred in its bearings) and of the piston's secondary motion has died out."""
     _, _, data = default_run
     before, last = last_cycles(data, 2)

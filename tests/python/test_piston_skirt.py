@@ -127,14 +127,15 @@ def test_ricardo_e6_thrust_film_near_firing_tdc_and_side_force(skirt_fmu):
     # between 5 and 45 µm (a factor of 3 either way). The side force: the skirt's output is the
     # two-force con-rod's tan φ · (gas + inertia) of the CrankTrain outputs, to 2 % of its peak
     # (a closed form). The paper's ≈ 300 N peak is not met: with the set's 30 N·m load the
-    # indicated mean pressure is ≈ 8 bar and the peak pressure 42 bar, and the side force peaks
-    # at ≈ 1.5 kN (1.27 kN in the CrankTrain, whose 2 kg con-rod's inertia carries part); the
+    # indicated mean pressure is ≈ 8 bar and the peak pressure 47.7 bar, and the side force peaks
+    # at ≈ 1.55 kN (1.30 kN in the CrankTrain, whose 2 kg con-rod's inertia carries part); the
     # motored E6 (16.5 bar) gives ≈ 330 N (next test) — the paper's figure fits a far lighter
     # gas load.
     # The film itself is checked against its own converged value: the secondary motion's step
-    # error is first order (28.39, 28.26, 28.19, 28.16 µm at 1, 0.5, 0.25, 0.125°), so from the
-    # runs at 0.5° and 0.25° Richardson's 2 f(0.25°) − f(0.5°) estimates it, and the film at the
-    # 0.5° of these tests must be within 1 % of that (measured 0.45 %).
+    # error is first order (27.45, 27.34, 27.28, 27.26 µm at 1, 0.5, 0.25, 0.125°, with the
+    # pressure peak at 11° since issue 22), so from the runs at 0.5° and 0.25° Richardson's
+    # 2 f(0.25°) − f(0.5°) estimates it, and the film at the 0.5° of these tests must be within
+    # 1 % of that (measured 0.40 %).
     crank, skirt, cycle = engine_run(skirt_fmu, "ricardo_e6")
     a = angle_deg(crank)
     near = cycle & (np.abs(a) < 30.0)
