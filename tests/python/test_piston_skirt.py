@@ -62,7 +62,9 @@ def engine_run(skirt_fmu, engine, step_deg=0.5, lead_deg=60.0, skirt_overrides=(
              "conrod_angle", "cylinder_pressure", "side_force"]
     crank = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=stop, step_size=interval,
                          output_interval=interval, start_values=crank_values, output=names)
-    inputs = names[1:6]
+    # The crank train's side_force goes in too; the sets' side_force_source 0 (the massless con-rod)
+    # leaves it unread, as these tests of the standalone skirt intend.
+    inputs = names[1:7]
     # The liner stays on the cylinder axis (zero columns); its own oscillator, if any, moves.
     table = np.zeros(len(crank), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs + ["liner_displacement", "liner_velocity"]])
     table["time"] = crank["time"]
