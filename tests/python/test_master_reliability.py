@@ -6,6 +6,7 @@ are refused by name."""
 
 import csv
 import os
+import re
 import signal
 import subprocess
 import time
@@ -241,10 +242,12 @@ def test_a_bearing_run_past_contact_is_reported_per_component(tmp_path):
                        cwd=REPO, capture_output=True, text=True, timeout=300)
     assert "main1: " in p.stdout and "steps outside the model's validity" in p.stdout, p.stdout + p.stderr
     assert "the first ending at t = " in p.stdout
-    # The E6 as bundled stays inside every model's validity.
+    # The E6 as bundled keeps every bearing and ring film inside its model's validity; only its
+    # rigid skirt leaves it, on the liner in the intake stroke (issue 22).
     plain = tmp_path / "plain"
     plain.mkdir()
     q = subprocess.run([str(TRIBODYN), "simulate", str(e6_copy(plain)), "--stop-time", "0.15", "--output", str(tmp_path / "plain.csv")],
                        cwd=REPO, capture_output=True, text=True, timeout=300)
     assert q.returncode == 0, q.stderr
-    assert "outside the model's validity" not in q.stdout, q.stdout
+    warned = re.findall(r"^  (\w+): \d+ of \d+ steps outside the model's validity", q.stdout, re.M)
+    assert warned == ["skirt"], q.stdout

@@ -26,7 +26,7 @@ def e6_drive():
     step = 0.5 * DEG / E6_SPEED
     result = simulate_fmu(str(CRANK_TRAIN_FMU), start_time=0.0, stop_time=60 * step, step_size=step,
                           output_interval=step, start_values=read_ssv(SYSTEMS_DIR / "ricardo_e6.ssv"),
-                          output=sorted(set(RING_INPUTS) | set(SKIRT_INPUTS)))
+                          output=sorted(set(RING_INPUTS) | set(SKIRT_INPUTS) | {"side_force"}))
     return result, step
 
 
@@ -87,6 +87,9 @@ CONFIGURATIONS = [
      from_drive(SKIRT_INPUTS), None, 10, 20),
     ("skirt_compliant", "PistonSkirt", "ricardo_e6_piston_skirt.ssv", {"compliance": 1},
      from_drive(SKIRT_INPUTS), None, 10, 6),
+    # The crank train's side force as the input the motion takes (issue 22), as in the systems.
+    ("skirt_given_side_force", "PistonSkirt", "ricardo_e6_piston_skirt.ssv", {"side_force_source": 1},
+     from_drive(SKIRT_INPUTS + ["side_force"]), None, 10, 20),
     ("crank_floating_mains", "CrankTrain", "ricardo_e6.ssv", {"floating_mains": 1, "speed_mode": 1},
      floating_mains_feedback, 0.5 * DEG / E6_SPEED, 5, 20),
 ]
