@@ -2,6 +2,7 @@
 //! finite-length Reynolds solution with Swift–Stieber or mass-conserving cavitation. The bearing
 //! FMUs and the orbit integrator see one type.
 
+pub mod equilibrium;
 pub mod finite;
 pub mod frame;
 pub mod orbit;
