@@ -1,6 +1,7 @@
 //! The tribodyn command line: one module a subcommand, each with its arguments (`Args`) and
 //! its `run`.
 
+pub mod bearing_coefficients;
 pub mod bearing_eval;
 pub mod bench;
 pub mod demo;
@@ -27,6 +28,10 @@ enum Command {
     /// Evaluate the short-bearing physics directly (no FMI) for each row of a CSV of journal
     /// kinematics (columns journal_x, journal_y, journal_vx, journal_vy, journal_speed, bush_speed).
     BearingEval(bearing_eval::Args),
+    /// The static equilibrium of a JournalBearing parameter set under a steady load and its
+    /// stiffness and damping coefficients against speed, as CSV (columns kxx … cyy, frequency
+    /// as ROSS's BearingElement takes them).
+    BearingCoefficients(bearing_coefficients::Args),
     /// A demonstration of single FMUs: the JournalBearing FMU on an orbit and the CrankTrain
     /// on an engine set, written as CSV and plots (the main job is `simulate`).
     Demo(demo::Args),
@@ -50,6 +55,7 @@ impl Cli {
         match self.command {
             Command::Package(a) => package::run(a),
             Command::BearingEval(a) => bearing_eval::run(a),
+            Command::BearingCoefficients(a) => bearing_coefficients::run(a),
             Command::Demo(a) => demo::run(a),
             Command::Simulate(a) => simulate::run(a),
             Command::OscillatorStudy(a) => oscillator_study::run(a),
