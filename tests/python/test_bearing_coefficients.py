@@ -7,7 +7,6 @@ import csv
 import math
 import subprocess
 
-import numpy as np
 import pytest
 
 from conftest import REPO, SYSTEMS_DIR, TRIBODYN, TypedSlave, read_ssv
