@@ -293,24 +293,36 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
     bench_engine()
 }
 
-/// The bundled default engine system, its default experiment and master settings (one thread:
-/// Gauss–Seidel), five times: the median wall time per cycle and per simulated second.
+/// The bundled default engine system, its default experiment and master settings (Gauss–Seidel),
+/// on one thread per core and on one, alternately five times each: the median wall time per
+/// cycle and per simulated second of each, and the speed-up between them (the ratio of the
+/// medians, measured in the same run so the machine's drift falls on both).
 fn bench_engine() -> Result<(), String> {
     use tribodyn::master::cosim::{self, Loaded, Settings};
     let system = tribodyn::master::system::System::read(Path::new(DEFAULT_SYSTEM))?;
     let settings = Settings::for_system(&system)?;
     let stop = system.default_experiment.ok_or("the default system has no default experiment")?.stop_time;
     let loaded = Loaded::load(&system)?;
-    let mut per_cycle = Vec::new();
-    let mut rtf = Vec::new();
-    for _ in 0..5 {
-        let run = cosim::simulate(&system, &loaded, &settings, 0.0, stop, &[])?;
+    let threads = Settings { threads: 0, ..settings.clone() };
+    let serial = Settings { threads: 1, ..settings };
+    // (wall time per cycle, real-time factor) of one run.
+    let once = |settings: &Settings| -> Result<(f64, f64), String> {
+        let run = cosim::simulate(&system, &loaded, settings, 0.0, stop, &[])?;
         let report = tribodyn::master::engine::Report::new(&system, &loaded, &run)?;
-        let cycles = stop / report.cycle_time;
-        per_cycle.push(run.wall_seconds / cycles);
-        rtf.push(run.real_time_factor());
+        Ok((run.wall_seconds / (stop / report.cycle_time), run.real_time_factor()))
+    };
+    let (mut per_cycle, mut rtf, mut rtf_serial) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..5 {
+        let (wall, r) = once(&threads)?;
+        per_cycle.push(wall);
+        rtf.push(r);
+        rtf_serial.push(once(&serial)?.1);
     }
+    let (rtf, rtf_serial) = (median(rtf), median(rtf_serial));
     json_line("engine_cycle_wall_s", median(per_cycle), "s");
-    json_line("engine_cycle_rtf", median(rtf), "1");
+    json_line("engine_cycle_rtf", rtf, "1");
+    json_line("engine_cycle_rtf_serial", rtf_serial, "1");
+    json_line("engine_cycle_threads", threads.thread_count() as f64, "1");
+    json_line("engine_cycle_speedup", rtf_serial / rtf, "1");
     Ok(())
 }

@@ -39,6 +39,10 @@ pub struct Args {
     /// Record a row at most this often (s; default: every macro step).
     #[arg(long)]
     pub output_interval: Option<f64>,
+    /// Threads the FMUs step on (Jacobi: all side by side; Gauss–Seidel: each level of its
+    /// order); 1 steps them one after the other; default one per core. The results are the same.
+    #[arg(long)]
+    pub threads: Option<usize>,
     /// Result CSV (fmpy's layout).
     #[arg(long, default_value = "results/simulation.csv")]
     pub output: PathBuf,
@@ -68,7 +72,7 @@ fn interrupt_flag() -> &'static AtomicBool {
 }
 
 pub fn run(a: Args) -> Result<(), String> {
-    let Args { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, output, record, plot: plot_path, report: report_dir } = a;
+    let Args { system, start_time, stop_time, step, algorithm, sensitivity_interval, extrapolation, step_tolerance, no_exchange, rates, output_interval, threads, output, record, plot: plot_path, report: report_dir } = a;
     let (output, record, plot_path, report_dir) = (output.as_path(), record.as_slice(), plot_path.as_deref(), report_dir.as_deref());
     use tribodyn::master::cosim::{self, Algorithm, Loaded, Settings};
     let bundled = system.is_none();
@@ -98,6 +102,9 @@ pub fn run(a: Args) -> Result<(), String> {
     }
     if output_interval.is_some() {
         settings.output_interval = output_interval;
+    }
+    if let Some(n) = threads {
+        settings.threads = n;
     }
     for r in rates {
         let (name, n) = r.split_once('=').ok_or_else(|| format!("--rate {r}: expected component=n"))?;

@@ -1,8 +1,8 @@
 //! The co-simulation master: FMUs coupled at macro steps through their FMI 2.0 C API.
 //!
-//! Algorithms (selectable): Jacobi (every FMU steps from the same communication point, in
-//! parallel threads), Gauss–Seidel (in the order of the connection graph, each FMU seeing the
-//! new outputs of those before it), and iterative coupling with rollback (fmi2Get/SetFMUstate):
+//! Algorithms (selectable): Jacobi (every FMU steps from the same communication point),
+//! Gauss–Seidel (in the order of the connection graph, each FMU seeing the new outputs of those
+//! before it), and iterative coupling with rollback (fmi2Get/SetFMUstate):
 //! the step is repeated with the inputs held at the step average of the last iterate's outputs,
 //! relaxed, until they change by less than a tolerance. Inputs not yet known at a step are
 //! extrapolated from the output history by a polynomial of order 0, 1 or 2, evaluated at the
@@ -110,8 +110,12 @@ pub struct Settings {
     pub max_iterations: usize,
     /// Iterative coupling: the share of the new iterate taken (1 = none of the old).
     pub relaxation: f64,
-    /// Step Jacobi's FMUs on parallel threads.
-    pub parallel: bool,
+    /// Threads the FMUs step on: under Jacobi all of them side by side, under Gauss–Seidel each
+    /// level of its order (the FMUs whose inputs the earlier levels have made ready); 1 steps
+    /// them one after the other, 0 takes one thread per core. Each FMU's calls stay on one
+    /// thread at a time (FMI 2.0, 2.1.3) and every value it is handed is the serial run's, so
+    /// the results are the serial run's, bit for bit.
+    pub threads: usize,
     /// Exchange the connected values to a fixed point at every communication point (outputs
     /// that depend on inputs see the new inputs). Off: outputs are read right after the step,
     /// before any input is updated, as libcosim and fmpy do (their results, bit for bit).
@@ -149,7 +153,7 @@ impl Default for Settings {
             tolerance: 1e-10,
             max_iterations: 20,
             relaxation: 1.0,
-            parallel: false,
+            threads: 0,
             consistent_exchange: true,
             step_tolerance: None,
             min_step: 1e-9,
@@ -164,6 +168,14 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The threads `threads` asks for: one per core for 0.
+    pub fn thread_count(&self) -> usize {
+        match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n,
+        }
+    }
+
     /// Defaults overridden by the system's own master settings (the SSD annotation).
     pub fn for_system(system: &System) -> Result<Settings, String> {
         let mut s = Settings::default();
@@ -176,7 +188,9 @@ impl Settings {
                 "tolerance" => s.tolerance = number()?,
                 "max_iterations" => s.max_iterations = number()? as usize,
                 "relaxation" => s.relaxation = number()?,
-                "parallel" => s.parallel = value == "true" || value == "1",
+                // The first versions' switch of Jacobi's threads: true is one per core, false one.
+                "parallel" => s.threads = if value == "true" || value == "1" { 0 } else { 1 },
+                "threads" => s.threads = number()? as usize,
                 "exchange" => {
                     s.consistent_exchange = match value.as_str() {
                         "consistent" => true,
@@ -327,6 +341,8 @@ pub struct Run {
     pub algebraic_loops: Vec<Vec<String>>,
     /// Wall time spent inside each component's calls, by instance name.
     pub component_seconds: Vec<(String, f64)>,
+    /// The threads the FMUs stepped on (Settings::threads).
+    pub threads: usize,
     /// Components whose steps left their model's validity (fmi2Warning): name, the fmi2DoStep
     /// calls answered so, the calls in all, the end time of the first.
     pub warnings: Vec<(String, usize, usize, f64)>,
@@ -351,6 +367,10 @@ pub fn time_by_component(run: &Run) -> String {
     let wall = run.wall_seconds.max(1e-300);
     let inside: f64 = run.component_seconds.iter().map(|c| c.1).sum();
     let mut parts: Vec<String> = run.component_seconds.iter().map(|(name, t)| format!("{name} {:.0} %", 100.0 * t / wall)).collect();
+    if run.threads > 1 {
+        // Side by side the components' times overlap: what is left is no longer the master's.
+        return format!("wall time inside each component's calls, {} threads (overlapping): {}", run.threads, parts.join(", "));
+    }
     parts.push(format!("master {:.0} %", 100.0 * (wall - inside).max(0.0) / wall));
     format!("wall time: {}", parts.join(", "))
 }
@@ -417,8 +437,12 @@ struct Master<'a> {
     window_end: Vec<f64>,
     links: Vec<Link>,
     settings: Settings,
-    /// Gauss–Seidel order.
-    order: Vec<usize>,
+    /// The Gauss–Seidel order cut into levels: a slave's level is one past the latest level of the slaves
+    /// before it whose new outputs it takes (`gauss_seidel_levels`), so the slaves of one level
+    /// step side by side.
+    levels: Vec<Vec<usize>>,
+    /// The threads the slaves step on (none: one after the other on this thread).
+    pool: Option<rayon::ThreadPool>,
     /// Linear-implicit: the slaves whose sensitivities come from directional derivatives.
     directional: Vec<bool>,
     /// Linear-implicit: the last step sensitivities S = ∂Y/∂e, the step they are for and how many
@@ -550,6 +574,7 @@ pub fn simulate_into(system: &System, loaded: &Loaded, settings: &Settings, star
     let mut run = Run {
         columns: std::iter::once("time".to_string()).chain(recorded.iter().map(|r| r.0.clone())).collect(),
         algebraic_loops,
+        threads: if master.pool.is_some() { settings.thread_count() } else { 1 },
         ..Run::default()
     };
     output.emit(&mut run, master.sample(start, &recorded)?)?;
@@ -701,10 +726,15 @@ impl<'a> Master<'a> {
         for name in settings.rates.keys() {
             index(name).map_err(|e| format!("master setting rate.{name}: {e}"))?;
         }
-        let rates = system.components.iter().map(|c| settings.rates.get(&c.name).copied().unwrap_or(1)).collect();
+        let rates: Vec<usize> = system.components.iter().map(|c| settings.rates.get(&c.name).copied().unwrap_or(1)).collect();
         let window_end = vec![f64::NAN; slaves.len()];
         let directional = system.components.iter().map(|c| settings.directional.contains(&c.name)).collect();
-        Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), order, directional, sensitivity: None })
+        let levels = gauss_seidel_levels(&order, &links, &rates);
+        let pool = match settings.thread_count() {
+            n if n > 1 && slaves.len() > 1 => Some(rayon::ThreadPoolBuilder::new().num_threads(n).build().map_err(|e| format!("the master's {n} threads: {e}"))?),
+            _ => None,
+        };
+        Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), levels, pool, directional, sensitivity: None })
     }
 
     fn warnings(&self) -> Vec<(String, usize, usize, f64)> {
@@ -979,11 +1009,38 @@ impl<'a> Master<'a> {
 
     /// Steps one slave; Discard is reported separately so the step can be retried.
     fn step_slave(&mut self, i: usize, t: f64, h: f64) -> Result<Result<(), String>, Discarded> {
-        match self.slaves[i].do_step_status(t, h) {
+        let status = self.slaves[i].do_step_status(t, h);
+        self.step_outcome(i, status)
+    }
+
+    fn step_outcome(&self, i: usize, status: sys::fmi2Status) -> Result<Result<(), String>, Discarded> {
+        match status {
             sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning => Ok(Ok(())),
             sys::fmi2Status_fmi2Discard => Err(Discarded(self.slaves[i].name().to_string())),
             status => Ok(Err(format!("{} returned status {status} from fmi2DoStep", self.slaves[i].name()))),
         }
+    }
+
+    /// Steps `members` from t, each over its own rate times h: on the pool side by side, else one
+    /// after the other. The outcome is the first failing member's in `members`' order, as one
+    /// after the other would end; side by side the members after it have stepped too, which a
+    /// retry from the saved states undoes.
+    fn step_side_by_side(&mut self, members: &[usize], t: f64, h: f64) -> Result<Result<(), String>, Discarded> {
+        let Some(pool) = self.pool.as_ref().filter(|_| members.len() > 1) else {
+            for &i in members {
+                tryf!(self.step_slave(i, t, self.rates[i] as f64 * h)?);
+            }
+            return Ok(Ok(()));
+        };
+        use rayon::prelude::*;
+        let rates = &self.rates;
+        let mut picked: Vec<(usize, &mut Slave<'a>)> = self.slaves.iter_mut().enumerate().filter(|(i, _)| members.contains(i)).collect();
+        let statuses: Vec<(usize, sys::fmi2Status)> = pool.install(|| picked.par_iter_mut().map(|(i, s)| (*i, s.do_step_status(t, rates[*i] as f64 * h))).collect());
+        for &i in members {
+            let status = statuses.iter().find(|(j, _)| *j == i).expect("every member stepped").1;
+            tryf!(self.step_outcome(i, status)?);
+        }
+        Ok(Ok(()))
     }
 
     /// Sets link k's input for the step [t, t + h] from the source's points (time, value): an
@@ -1157,65 +1214,44 @@ impl<'a> Master<'a> {
                         tryf!(self.feed(k, &points, t, self.rates[to] as f64 * h));
                     }
                 }
-                if self.settings.parallel && self.slaves.len() > 1 {
-                    let (rates, index) = (&self.rates, self.macro_index);
-                    let statuses: Vec<sys::fmi2Status> = std::thread::scope(|scope| {
-                        let handles: Vec<_> = self
-                            .slaves
-                            .iter_mut()
-                            .zip(rates)
-                            .map(|(s, &r)| {
-                                scope.spawn(move || if index % r == 0 { s.do_step_status(t, r as f64 * h) } else { sys::fmi2Status_fmi2OK })
-                            })
-                            .collect();
-                        handles.into_iter().map(|j| j.join().unwrap_or(sys::fmi2Status_fmi2Fatal)).collect()
-                    });
-                    for (i, status) in statuses.into_iter().enumerate() {
-                        match status {
-                            sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning => {}
-                            sys::fmi2Status_fmi2Discard => return Err(Discarded(self.slaves[i].name().to_string())),
-                            s => return Ok(Err(format!("{} returned status {s} from fmi2DoStep", self.slaves[i].name()))),
-                        }
-                    }
-                } else {
-                    for i in 0..self.slaves.len() {
-                        if self.active(i) {
-                            tryf!(self.step_slave(i, t, self.rates[i] as f64 * h)?);
-                        }
-                    }
-                }
+                let members: Vec<usize> = (0..self.slaves.len()).filter(|&i| self.active(i)).collect();
+                tryf!(self.step_side_by_side(&members, t, h)?);
             }
             Algorithm::GaussSeidel => {
+                // Level by level: every slave of a level is fed (from the levels before it, which
+                // have stepped, and the history), then the level steps side by side. A slave
+                // takes no new output of its own level, so this is the serial order's every value.
                 let mut done = vec![false; self.slaves.len()];
-                for n in 0..self.order.len() {
-                    let i = self.order[n];
-                    if !self.active(i) {
-                        continue;
-                    }
-                    let hi = self.rates[i] as f64 * h;
-                    for k in 0..self.links.len() {
-                        if self.links[k].to != i {
-                            continue;
-                        }
-                        let mut points = self.links[k].history.clone();
-                        let from = self.links[k].from;
-                        // A source that has stepped to the end of this same step closes the
-                        // interval (a slower one is still ahead, with values not yet consistent).
-                        if done[from] && self.rates[from] == self.rates[i] {
-                            // The source has stepped: its new output closes the interval.
-                            points.push((t + self.rates[from] as f64 * h, tryf!(self.read(k))));
-                            if self.settings.extrapolation >= 1 && !self.slaves[i].description().can_interpolate_inputs {
-                                // Held: the average over the step of the line through both ends.
-                                let n = points.len();
-                                let mean = 0.5 * (points[n - 2].1 + points[n - 1].1);
-                                tryf!(self.write(k, mean));
+                for level in 0..self.levels.len() {
+                    let members: Vec<usize> = self.levels[level].iter().copied().filter(|&i| self.active(i)).collect();
+                    for &i in &members {
+                        let hi = self.rates[i] as f64 * h;
+                        for k in 0..self.links.len() {
+                            if self.links[k].to != i {
                                 continue;
                             }
+                            let mut points = self.links[k].history.clone();
+                            let from = self.links[k].from;
+                            // A source that has stepped to the end of this same step closes the
+                            // interval (a slower one is still ahead, with values not yet consistent).
+                            if done[from] && self.rates[from] == self.rates[i] {
+                                // The source has stepped: its new output closes the interval.
+                                points.push((t + self.rates[from] as f64 * h, tryf!(self.read(k))));
+                                if self.settings.extrapolation >= 1 && !self.slaves[i].description().can_interpolate_inputs {
+                                    // Held: the average over the step of the line through both ends.
+                                    let n = points.len();
+                                    let mean = 0.5 * (points[n - 2].1 + points[n - 1].1);
+                                    tryf!(self.write(k, mean));
+                                    continue;
+                                }
+                            }
+                            tryf!(self.feed(k, &points, t, hi));
                         }
-                        tryf!(self.feed(k, &points, t, hi));
                     }
-                    tryf!(self.step_slave(i, t, hi)?);
-                    done[i] = true;
+                    tryf!(self.step_side_by_side(&members, t, h)?);
+                    for &i in &members {
+                        done[i] = true;
+                    }
                 }
             }
             Algorithm::Iterative => {
@@ -1381,9 +1417,50 @@ fn stepping_order(n: usize, links: &[Link]) -> Vec<usize> {
     order
 }
 
+/// The Gauss–Seidel order cut into levels that can step side by side: a slave's level is one
+/// past the latest level of the slaves before it in `order` whose new output it takes (a link
+/// from a slave of the same rate, as `attempt` closes an input's interval with such a source's
+/// end value); the others only give it their history. Within a level the order is kept.
+fn gauss_seidel_levels(order: &[usize], links: &[Link], rates: &[usize]) -> Vec<Vec<usize>> {
+    let mut level = vec![0usize; rates.len()];
+    let mut levels: Vec<Vec<usize>> = Vec::new();
+    for (n, &i) in order.iter().enumerate() {
+        let before = &order[..n];
+        level[i] = links
+            .iter()
+            .filter(|l| l.to == i && before.contains(&l.from) && rates[l.from] == rates[i])
+            .map(|l| level[l.from] + 1)
+            .max()
+            .unwrap_or(0);
+        if levels.len() <= level[i] {
+            levels.resize(level[i] + 1, Vec::new());
+        }
+        levels[level[i]].push(i);
+    }
+    levels
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn gauss_seidel_levels_step_together_what_takes_no_new_output_of_another() {
+        let link = |from, to| Link { from, from_vr: 0, to, to_vr: 0, factor: 1.0, offset: 0.0, nominal: 1.0, history: vec![] };
+        // 0 drives 1, 2 and 3, which feed it back; 3 also drives 4. The order takes 1 and 2 first
+        // (one input each from slaves not yet placed), then 0, 3 and 4: 1 and 2 step together,
+        // then 0 on their new outputs, then 3 on 0's, then 4 on 3's.
+        let links = [link(0, 1), link(0, 2), link(0, 3), link(1, 0), link(2, 0), link(3, 0), link(3, 4)];
+        let order = stepping_order(5, &links);
+        assert_eq!(order, vec![1, 2, 0, 3, 4]);
+        assert_eq!(gauss_seidel_levels(&order, &links, &[1; 5]), vec![vec![1, 2], vec![0], vec![3], vec![4]]);
+        // A source of another rate gives only its history: 4 at rate 2 no longer waits for 3.
+        assert_eq!(gauss_seidel_levels(&order, &links, &[1, 1, 1, 1, 2]), vec![vec![1, 2, 4], vec![0], vec![3]]);
+        // A chain stays a chain; a loop's later member takes the earlier's output.
+        let chain = [link(2, 0), link(0, 1), link(1, 0)];
+        let order = stepping_order(3, &chain);
+        assert_eq!(gauss_seidel_levels(&order, &chain, &[1; 3]), vec![vec![2], vec![0], vec![1]]);
+    }
 
     #[test]
     fn the_fit_is_exact_for_polynomials_of_its_order() {
@@ -1500,14 +1577,16 @@ mod tests {
             Settings::for_system(&system)
         };
         let s = with(&[
-            ("tolerance", "1e-6"), ("max_iterations", "7"), ("relaxation", "0.5"), ("parallel", "true"),
+            ("tolerance", "1e-6"), ("max_iterations", "7"), ("relaxation", "0.5"), ("threads", "3"),
             ("exchange", "none"), ("step_tolerance", "1e-4"), ("min_step", "1e-7"), ("max_step", "0.01"),
             ("output_interval", "0.1"), ("unknown_key", "ignored"),
         ])
         .unwrap();
-        assert_eq!((s.tolerance, s.max_iterations, s.relaxation, s.parallel), (1e-6, 7, 0.5, true));
+        assert_eq!((s.tolerance, s.max_iterations, s.relaxation, s.threads), (1e-6, 7, 0.5, 3));
         assert_eq!((s.consistent_exchange, s.step_tolerance, s.min_step, s.max_step, s.output_interval), (false, Some(1e-4), 1e-7, 0.01, Some(0.1)));
-        assert!(with(&[("parallel", "1")]).unwrap().parallel && !with(&[("parallel", "no")]).unwrap().parallel);
+        // The first versions' parallel switch: one thread per core, or one.
+        assert!(with(&[("parallel", "1")]).unwrap().threads == 0 && with(&[("parallel", "no")]).unwrap().threads == 1);
+        assert_eq!(Settings::default().thread_count(), std::thread::available_parallelism().unwrap().get());
         assert!(with(&[("exchange", "consistent")]).unwrap().consistent_exchange);
         assert!(with(&[("exchange", "sometimes")]).unwrap_err().contains("not consistent or none"));
         assert!(with(&[("tolerance", "tight")]).unwrap_err().contains("tolerance = 'tight' is not a number"));
