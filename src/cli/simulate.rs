@@ -40,7 +40,7 @@ pub struct Args {
     #[arg(long)]
     pub output_interval: Option<f64>,
     /// Threads the FMUs step on (Jacobi: all side by side; Gauss–Seidel: each level of its
-    /// order); 1 steps them one after the other; default one per core. The results are the same.
+    /// order); 0 one per core; default 1, one after the other. The results are the same.
     #[arg(long)]
     pub threads: Option<usize>,
     /// Result CSV (fmpy's layout).

@@ -111,10 +111,12 @@ pub struct Settings {
     /// Iterative coupling: the share of the new iterate taken (1 = none of the old).
     pub relaxation: f64,
     /// Threads the FMUs step on: under Jacobi all of them side by side, under Gauss–Seidel each
-    /// level of its order (the FMUs whose inputs the earlier levels have made ready); 1 steps
-    /// them one after the other, 0 takes one thread per core. Each FMU's calls stay on one
-    /// thread at a time (FMI 2.0, 2.1.3) and every value it is handed is the serial run's, so
-    /// the results are the serial run's, bit for bit.
+    /// level of its order (the FMUs whose inputs the earlier levels have made ready); 1 (the
+    /// default) steps them one after the other, 0 takes one thread per core. Each FMU's calls
+    /// stay on one thread at a time (FMI 2.0, 2.1.3) and every value it is handed is the serial
+    /// run's, so the results are the serial run's, bit for bit. One by default: on the 2-core
+    /// virtual machines measured, waking a worker for each level costs more than the level's
+    /// overlap saves (the E6 1.24 times slower on 2 threads, docs/benchmarks.md).
     pub threads: usize,
     /// Exchange the connected values to a fixed point at every communication point (outputs
     /// that depend on inputs see the new inputs). Off: outputs are read right after the step,
@@ -153,7 +155,7 @@ impl Default for Settings {
             tolerance: 1e-10,
             max_iterations: 20,
             relaxation: 1.0,
-            threads: 0,
+            threads: 1,
             consistent_exchange: true,
             step_tolerance: None,
             min_step: 1e-9,
@@ -730,8 +732,9 @@ impl<'a> Master<'a> {
         let window_end = vec![f64::NAN; slaves.len()];
         let directional = system.components.iter().map(|c| settings.directional.contains(&c.name)).collect();
         let levels = gauss_seidel_levels(&order, &links, &rates);
+        // n threads: this one and n − 1 workers.
         let pool = match settings.thread_count() {
-            n if n > 1 && slaves.len() > 1 => Some(rayon::ThreadPoolBuilder::new().num_threads(n).build().map_err(|e| format!("the master's {n} threads: {e}"))?),
+            n if n > 1 && slaves.len() > 1 => Some(rayon::ThreadPoolBuilder::new().num_threads(n - 1).build().map_err(|e| format!("the master's {n} threads: {e}"))?),
             _ => None,
         };
         Ok(Master { slaves, rates, macro_index: 0, window_end, links, settings: settings.clone(), levels, pool, directional, sensitivity: None })
@@ -1032,13 +1035,24 @@ impl<'a> Master<'a> {
             }
             return Ok(Ok(()));
         };
-        use rayon::prelude::*;
+        // One member steps on this thread, the others on the pool's workers; this thread
+        // then waits only for what is left when its own step is done.
         let rates = &self.rates;
         let mut picked: Vec<(usize, &mut Slave<'a>)> = self.slaves.iter_mut().enumerate().filter(|(i, _)| members.contains(i)).collect();
-        let statuses: Vec<(usize, sys::fmi2Status)> = pool.install(|| picked.par_iter_mut().map(|(i, s)| (*i, s.do_step_status(t, rates[*i] as f64 * h))).collect());
+        let mut statuses = vec![sys::fmi2Status_fmi2OK; picked.len()];
+        let ((i0, s0), others) = picked.split_first_mut().expect("two members or more");
+        let (status0, status_rest) = statuses.split_first_mut().expect("as many as the members");
+        pool.in_place_scope(|scope| {
+            for ((i, s), status) in others.iter_mut().zip(status_rest.iter_mut()) {
+                let h_i = rates[*i] as f64 * h;
+                scope.spawn(move |_| *status = s.do_step_status(t, h_i));
+            }
+            *status0 = s0.do_step_status(t, rates[*i0] as f64 * h);
+        });
+        let stepped: Vec<usize> = picked.iter().map(|(i, _)| *i).collect();
         for &i in members {
-            let status = statuses.iter().find(|(j, _)| *j == i).expect("every member stepped").1;
-            tryf!(self.step_outcome(i, status)?);
+            let k = stepped.iter().position(|&j| j == i).expect("every member stepped");
+            tryf!(self.step_outcome(i, statuses[k])?);
         }
         Ok(Ok(()))
     }
@@ -1586,7 +1600,9 @@ mod tests {
         assert_eq!((s.consistent_exchange, s.step_tolerance, s.min_step, s.max_step, s.output_interval), (false, Some(1e-4), 1e-7, 0.01, Some(0.1)));
         // The first versions' parallel switch: one thread per core, or one.
         assert!(with(&[("parallel", "1")]).unwrap().threads == 0 && with(&[("parallel", "no")]).unwrap().threads == 1);
-        assert_eq!(Settings::default().thread_count(), std::thread::available_parallelism().unwrap().get());
+        let all = Settings { threads: 0, ..Settings::default() };
+        assert_eq!(all.thread_count(), std::thread::available_parallelism().unwrap().get());
+        assert_eq!(Settings::default().thread_count(), 1);
         assert!(with(&[("exchange", "consistent")]).unwrap().consistent_exchange);
         assert!(with(&[("exchange", "sometimes")]).unwrap_err().contains("not consistent or none"));
         assert!(with(&[("tolerance", "tight")]).unwrap_err().contains("tolerance = 'tight' is not a number"));
