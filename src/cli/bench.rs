@@ -294,9 +294,9 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
 }
 
 /// The bundled default engine system, its default experiment and master settings (Gauss–Seidel),
-/// on one thread per core and on one, alternately five times each: the median wall time per
-/// cycle and per simulated second of each, and the speed-up between them (the ratio of the
-/// medians, measured in the same run so the machine's drift falls on both).
+/// on one thread per core and on one (the default), alternately five times each: the median
+/// wall time per cycle on one, the median real-time factor of each, and the speed-up between
+/// them (the ratio of the medians, measured in the same run so the machine's drift falls on both).
 fn bench_engine() -> Result<(), String> {
     use tribodyn::master::cosim::{self, Loaded, Settings};
     let system = tribodyn::master::system::System::read(Path::new(DEFAULT_SYSTEM))?;
@@ -313,10 +313,10 @@ fn bench_engine() -> Result<(), String> {
     };
     let (mut per_cycle, mut rtf, mut rtf_serial) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..5 {
-        let (wall, r) = once(&threads)?;
+        rtf.push(once(&threads)?.1);
+        let (wall, r) = once(&serial)?;
         per_cycle.push(wall);
-        rtf.push(r);
-        rtf_serial.push(once(&serial)?.1);
+        rtf_serial.push(r);
     }
     let (rtf, rtf_serial) = (median(rtf), median(rtf_serial));
     json_line("engine_cycle_wall_s", median(per_cycle), "s");
