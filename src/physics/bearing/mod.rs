@@ -7,6 +7,7 @@ pub mod finite;
 pub mod frame;
 pub mod orbit;
 pub mod short;
+pub mod thermal;
 
 use finite::FiniteBearing;
 use orbit::Film;
@@ -28,6 +29,22 @@ impl BearingFilm {
                 b.linearise = true;
                 b.evaluate(k)
             }
+        }
+    }
+
+    /// The film's (uniform) viscosity µ (Pa·s).
+    pub fn viscosity(&self) -> f64 {
+        match self {
+            BearingFilm::Short(b) => b.viscosity,
+            BearingFilm::Finite(b) => b.viscosity,
+        }
+    }
+
+    /// Sets µ for the next evaluations (the thermal balance's µ(T_f)).
+    pub fn set_viscosity(&mut self, mu: f64) {
+        match self {
+            BearingFilm::Short(b) => b.viscosity = mu,
+            BearingFilm::Finite(b) => b.viscosity = mu,
         }
     }
 
