@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{4db4a759-5742-a855-a784-dab026033e9c}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.4.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{a2ae953f-4cc2-1fbf-ff00-19528f72492a}" description="Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out" version="0.5.0" generationTool="tribodyn 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -62,6 +62,12 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="J/(kg.K)">
+      <BaseUnit m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -220,35 +226,35 @@
       <Real unit="m3/s"/>
     </ScalarVariable>
     <!-- Index 38 -->
-    <ScalarVariable name="stiffness_xx" valueReference="32" description="-dFx/dx" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stiffness_xx" valueReference="32" description="-dFx/dx (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
     <!-- Index 39 -->
-    <ScalarVariable name="stiffness_xy" valueReference="33" description="-dFx/dy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stiffness_xy" valueReference="33" description="-dFx/dy (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="stiffness_yx" valueReference="34" description="-dFy/dx" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stiffness_yx" valueReference="34" description="-dFy/dx (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="stiffness_yy" valueReference="35" description="-dFy/dy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stiffness_yy" valueReference="35" description="-dFy/dy (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="damping_xx" valueReference="36" description="-dFx/dvx" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="damping_xx" valueReference="36" description="-dFx/dvx (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="damping_xy" valueReference="37" description="-dFx/dvy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="damping_xy" valueReference="37" description="-dFx/dvy (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="damping_yx" valueReference="38" description="-dFy/dvx" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="damping_yx" valueReference="38" description="-dFy/dvx (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="damping_yy" valueReference="39" description="-dFy/dvy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="damping_yy" valueReference="39" description="-dFy/dvy (thermal_model 1: at the film temperature held)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- Index 46 -->
@@ -299,6 +305,46 @@
     <ScalarVariable name="bush_torque" valueReference="51" description="Film torque on the bush about the bush centre: -(friction_torque + e x F), e the journal centre minus the bush centre, F = (force_x, force_y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- Index 58 -->
+    <ScalarVariable name="supply_temperature" valueReference="52" description="Temperature of the oil fed to the film (thermal_model 1; thermal_model 0 uses oil_temperature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" min="0.0" start="363.15"/>
+    </ScalarVariable>
+    <!-- Index 59 -->
+    <ScalarVariable name="supply_flow" valueReference="53" description="Oil flow through the bearing beside its side flow, carrying heat away with it (thermal_model 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" displayUnit="l/min" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 60 -->
+    <ScalarVariable name="conduction_share" valueReference="54" description="Share of the power loss conducted into journal and bush, the rest carried by the oil (thermal_model 1; 0 adiabatic)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 61 -->
+    <ScalarVariable name="oil_density" valueReference="55" description="Oil density in the heat balance (thermal_model 1; SAE 20W50 at 20 degC)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" start="860.0"/>
+    </ScalarVariable>
+    <!-- Index 62 -->
+    <ScalarVariable name="oil_specific_heat" valueReference="56" description="Oil specific heat in the heat balance (thermal_model 1; assumed, typical of mineral engine oils)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/(kg.K)" min="0.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- Index 63 -->
+    <ScalarVariable name="thermal_model" valueReference="5" description="Film temperature: 0 isothermal at oil_temperature, 1 effective temperature from the film&apos;s heat balance (needs rheology 1 or 2), 2 thermohydrodynamic (not implemented yet)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- Index 64 -->
+    <ScalarVariable name="film_temperature" valueReference="57" description="Mean (effective) film temperature, at which the viscosity is taken (thermal_model 0: oil_temperature)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <!-- Index 65 -->
+    <ScalarVariable name="max_film_temperature" valueReference="58" description="Highest film temperature: the outlet temperature for thermal_model 1 (thermal_model 0: oil_temperature)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <!-- Index 66 -->
+    <ScalarVariable name="outlet_temperature" valueReference="59" description="Temperature of the oil leaving the film, from the heat balance (thermal_model 0: oil_temperature)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <!-- Index 67 -->
+    <ScalarVariable name="heat_to_oil" valueReference="60" description="Heat the oil carries away, (1 - conduction_share) power_loss (thermal_model 0: 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -327,33 +373,41 @@
       <Unknown index="55" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
       <Unknown index="56" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
       <Unknown index="57" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="64" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="65" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="66" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 50 51 52 53 54"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 50 51 52 53 54 58 59 60 61 62 63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

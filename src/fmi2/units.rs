@@ -75,6 +75,8 @@ pub static UNITS: &[UnitDef] = &[
     UnitDef { name: "m3", base: b(0, 3, 0, 0, 0), display: &[d("cm3", 1e6)] },
     UnitDef { name: "kg/s", base: b(1, 0, -1, 0, 0), display: &[d("g/s", 1e3)] },
     UnitDef { name: "J/(kg.K)", base: b(0, 2, -2, -1, 0), display: &[] },
+    // Bearing heat balance: oil density.
+    UnitDef { name: "kg/m3", base: b(1, -3, 0, 0, 0), display: &[] },
 ];
 
 pub fn find(name: &str) -> Option<&'static UnitDef> {

@@ -7,6 +7,7 @@ use crate::physics::bearing::orbit::{Journal, Orbit};
 use crate::physics::bearing::finite::{Cavitation, FiniteBearing, Supply, DEFAULT_N_AXIAL, DEFAULT_N_CIRCUMFERENTIAL};
 use crate::physics::film::lubricant::Lubricant;
 use crate::physics::bearing::short::{BearingState, ShortBearing};
+use crate::physics::bearing::thermal::{EffectiveTemperature, FilmTemperatures, ThermalBearing, DEFAULT_OIL_DENSITY, DEFAULT_OIL_SPECIFIC_HEAT};
 
 /// Real value references of the shared parameters: the first ones of both bearing FMUs.
 pub mod vr {
@@ -46,6 +47,18 @@ pub mod ivr {
     pub const N_AXIAL: u32 = 2;
     pub const SUPPLY: u32 = 3;
     pub const RHEOLOGY: u32 = 4;
+    /// Appended with the thermal models (JournalBearing 0.5.0, JournalBearingOrbit 0.6.0).
+    pub const THERMAL_MODEL: u32 = 5;
+}
+
+/// Offsets of the thermal parameters from the Real value reference each FMU gives them (after
+/// its existing ones).
+pub mod thermal_vr {
+    pub const SUPPLY_TEMPERATURE: u32 = 0;
+    pub const SUPPLY_FLOW: u32 = 1;
+    pub const CONDUCTION_SHARE: u32 = 2;
+    pub const OIL_DENSITY: u32 = 3;
+    pub const OIL_SPECIFIC_HEAT: u32 = 4;
 }
 
 const SAE_20W50: Lubricant = Lubricant::sae_20w50();
@@ -87,14 +100,14 @@ pub const fn ports(base: u32) -> [Variable; 18] {
         ("W", "Power dissipated in the film (shear of both surfaces and squeeze)"),
         ("1", "Friction torque / (R x film force)"),
         ("m3/s", "Oil flow out of both ends of the bearing"),
-        ("N/m", "-dFx/dx"),
-        ("N/m", "-dFx/dy"),
-        ("N/m", "-dFy/dx"),
-        ("N/m", "-dFy/dy"),
-        ("N.s/m", "-dFx/dvx"),
-        ("N.s/m", "-dFx/dvy"),
-        ("N.s/m", "-dFy/dvx"),
-        ("N.s/m", "-dFy/dvy"),
+        ("N/m", "-dFx/dx (thermal_model 1: at the film temperature held)"),
+        ("N/m", "-dFx/dy (thermal_model 1: at the film temperature held)"),
+        ("N/m", "-dFy/dx (thermal_model 1: at the film temperature held)"),
+        ("N/m", "-dFy/dy (thermal_model 1: at the film temperature held)"),
+        ("N.s/m", "-dFx/dvx (thermal_model 1: at the film temperature held)"),
+        ("N.s/m", "-dFx/dvy (thermal_model 1: at the film temperature held)"),
+        ("N.s/m", "-dFy/dvx (thermal_model 1: at the film temperature held)"),
+        ("N.s/m", "-dFy/dvy (thermal_model 1: at the film temperature held)"),
     ];
     let mut out = [Variable::output(0, ""); 18];
     let mut k = 0;
@@ -149,13 +162,20 @@ pub fn validity(values: &Values, base: u32) -> Option<String> {
     })
 }
 
+/// The viscosity–temperature law of rheology 1 and 2 (None for 0, the constant viscosity).
+fn lubricant(v: &Values) -> Option<Lubricant> {
+    match v.integer(ivr::RHEOLOGY) {
+        0 => None,
+        1 => Some(Lubricant::sae_20w50()),
+        _ => Some(Lubricant { vogel_mu0: v.real(vr::VOGEL_MU0), vogel_ta: v.real(vr::VOGEL_TA), vogel_tb_celsius: v.real(vr::VOGEL_TB), ..Lubricant::sae_20w50() }),
+    }
+}
+
 /// The oil viscosity the parameters choose.
 pub fn viscosity(v: &Values) -> Result<f64, String> {
     let t = v.real(vr::OIL_TEMPERATURE);
-    let oil = match v.integer(ivr::RHEOLOGY) {
-        0 => return Ok(v.real(vr::VISCOSITY)),
-        1 => Lubricant::sae_20w50(),
-        _ => Lubricant { vogel_mu0: v.real(vr::VOGEL_MU0), vogel_ta: v.real(vr::VOGEL_TA), vogel_tb_celsius: v.real(vr::VOGEL_TB), ..Lubricant::sae_20w50() },
+    let Some(oil) = lubricant(v) else {
+        return Ok(v.real(vr::VISCOSITY));
     };
     oil.validate()?;
     oil.check_temperature(t).map_err(|e| format!("oil_temperature: {e}"))?;
@@ -220,4 +240,63 @@ pub fn orbit(v: &Values) -> Result<(Orbit, Journal), String> {
     let orbit = Orbit { mass: v.real(orbit_vr::JOURNAL_MASS), clearance: v.real(vr::RADIAL_CLEARANCE), max_step: v.real(orbit_vr::MAX_STEP) };
     orbit.validate()?;
     Ok((orbit, Journal { position: [v.real(orbit_vr::INITIAL_X), v.real(orbit_vr::INITIAL_Y)], velocity: [0.0; 2] }))
+}
+
+/// The thermal parameters, from `base` (Real, in `thermal_vr` order) and the Integer
+/// `thermal_model` (DESIGN.md, "Thermal").
+pub const fn thermal_parameters(base: u32) -> [Variable; 6] {
+    use thermal_vr::*;
+    [
+        Variable::parameter(base + SUPPLY_TEMPERATURE, "supply_temperature", 363.15).unit("K", "degC").min(0.0).describe("Temperature of the oil fed to the film (thermal_model 1; thermal_model 0 uses oil_temperature)"),
+        Variable::parameter(base + SUPPLY_FLOW, "supply_flow", 0.0).unit("m3/s", "l/min").min(0.0).describe("Oil flow through the bearing beside its side flow, carrying heat away with it (thermal_model 1)"),
+        Variable::parameter(base + CONDUCTION_SHARE, "conduction_share", 0.0).si("1").min(0.0).max(1.0).describe("Share of the power loss conducted into journal and bush, the rest carried by the oil (thermal_model 1; 0 adiabatic)"),
+        Variable::parameter(base + OIL_DENSITY, "oil_density", DEFAULT_OIL_DENSITY).si("kg/m3").min(0.0).describe("Oil density in the heat balance (thermal_model 1; SAE 20W50 at 20 degC)"),
+        Variable::parameter(base + OIL_SPECIFIC_HEAT, "oil_specific_heat", DEFAULT_OIL_SPECIFIC_HEAT).si("J/(kg.K)").min(0.0).describe("Oil specific heat in the heat balance (thermal_model 1; assumed, typical of mineral engine oils)"),
+        Variable::integer_parameter(ivr::THERMAL_MODEL, "thermal_model", 0).min(0.0).max(2.0).describe("Film temperature: 0 isothermal at oil_temperature, 1 effective temperature from the film's heat balance (needs rheology 1 or 2), 2 thermohydrodynamic (not implemented yet)"),
+    ]
+}
+
+/// The 4 thermal outputs, consecutive from `base`, in `FilmTemperatures::PORTS` order.
+pub const fn thermal_ports(base: u32) -> [Variable; 4] {
+    let p = FilmTemperatures::PORTS;
+    [
+        Variable::output(base, p[0]).unit("K", "degC").describe("Mean (effective) film temperature, at which the viscosity is taken (thermal_model 0: oil_temperature)"),
+        Variable::output(base + 1, p[1]).unit("K", "degC").describe("Highest film temperature: the outlet temperature for thermal_model 1 (thermal_model 0: oil_temperature)"),
+        Variable::output(base + 2, p[2]).unit("K", "degC").describe("Temperature of the oil leaving the film, from the heat balance (thermal_model 0: oil_temperature)"),
+        Variable::output(base + 3, p[3]).si("W").describe("Heat the oil carries away, (1 - conduction_share) power_loss (thermal_model 0: 0)"),
+    ]
+}
+
+pub fn write_thermal(values: &mut Values, base: u32, t: &FilmTemperatures) {
+    for (k, x) in t.values().into_iter().enumerate() {
+        values.set_real(base + k as u32, x);
+    }
+}
+
+/// The film the parameters choose with its heat balance; `base` is the FMU's first thermal
+/// Real parameter. thermal_model 1 needs a viscosity that changes with temperature (rheology 1
+/// or 2): with the constant viscosity of rheology 0 the temperature would not act on the film.
+pub fn thermal_film(v: &Values, base: u32) -> Result<ThermalBearing, String> {
+    use thermal_vr::*;
+    let film = film(v)?;
+    let oil_temperature = v.real(vr::OIL_TEMPERATURE);
+    match v.integer(ivr::THERMAL_MODEL) {
+        0 => Ok(ThermalBearing::new(film, None, oil_temperature)),
+        1 => {
+            let Some(oil) = lubricant(v) else {
+                return Err("thermal_model 1 takes the viscosity at the film temperature: set rheology 1 (SAE 20W50) or 2 (Vogel); rheology 0's constant viscosity does not change with temperature".into());
+            };
+            let thermal = EffectiveTemperature::new(
+                oil,
+                v.real(base + SUPPLY_TEMPERATURE),
+                v.real(base + SUPPLY_FLOW),
+                v.real(base + CONDUCTION_SHARE),
+                v.real(base + OIL_DENSITY),
+                v.real(base + OIL_SPECIFIC_HEAT),
+            )?;
+            Ok(ThermalBearing::new(film, Some(thermal), oil_temperature))
+        }
+        2 => Err("thermal_model 2 (thermohydrodynamic film) is not implemented yet: use 0 (isothermal) or 1 (effective temperature)".into()),
+        m => Err(format!("thermal_model must be 0, 1 or 2, got {m}")),
+    }
 }

@@ -39,6 +39,10 @@ EVALUATED = ["evaluated_x", "evaluated_y", "evaluated_vx", "evaluated_vy"]
 # (outputs; JournalBearingOrbit has the reactions too).
 BUSH_INPUTS = ["bush_x", "bush_y", "bush_vx", "bush_vy", "bush_angle"]
 REACTIONS = ["bush_force_x", "bush_force_y", "bush_torque"]
+# JournalBearing 0.5.0, JournalBearingOrbit 0.6.0: the heat balance's parameters (thermal_model
+# an Integer) and its outputs.
+THERMAL_PARAMETERS = ["supply_temperature", "supply_flow", "conduction_share", "oil_density", "oil_specific_heat"]
+THERMAL_OUTPUTS = ["film_temperature", "max_film_temperature", "outlet_temperature", "heat_to_oil"]
 
 # fmi2Status codes (FMI 2.0 standard, fmi2FunctionTypes.h).
 FMI2_OK, FMI2_WARNING, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = range(5)

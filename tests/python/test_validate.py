@@ -13,7 +13,8 @@ import pytest
 from fmpy import dump, read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import BUSH_INPUTS, EVALUATED, FMU_DIR, INPUTS, INTEGER_PARAMETERS, OUTPUTS, PARAMETERS, REACTIONS
+from conftest import (BUSH_INPUTS, EVALUATED, FMU_DIR, INPUTS, INTEGER_PARAMETERS, OUTPUTS, PARAMETERS, REACTIONS,
+                      THERMAL_OUTPUTS, THERMAL_PARAMETERS)
 
 FMUS = sorted(FMU_DIR.glob("*.fmu"))
 NO_FMU = "no-fmu-built"
@@ -153,9 +154,9 @@ def test_journal_bearing_variables(model_description):
     params = {n for n, v in by_name.items() if v.causality == "parameter"}
     inputs = {n for n, v in by_name.items() if v.causality == "input"}
     outputs = {n for n, v in by_name.items() if v.causality == "output"}
-    assert params == set(PARAMETERS) | set(INTEGER_PARAMETERS)
+    assert params == set(PARAMETERS) | set(INTEGER_PARAMETERS) | set(THERMAL_PARAMETERS) | {"thermal_model"}
     assert inputs == set(INPUTS) | set(BUSH_INPUTS)
-    assert outputs == set(OUTPUTS) | set(EVALUATED) | set(REACTIONS)
+    assert outputs == set(OUTPUTS) | set(EVALUATED) | set(REACTIONS) | set(THERMAL_OUTPUTS)
     # Start values as documented (exact: they are written from the same literals).
     expected_start = {"radius": 0.025, "length": 0.02, "radial_clearance": 25e-6, "viscosity": 0.01,
                       "contact_stiffness": 1e9, "film_eccentricity_limit": 0.999,
@@ -170,10 +171,13 @@ def test_journal_bearing_variables(model_description):
     assert float(model.min) == 0 and float(model.max) == 2, "short, Swift-Stieber, mass-conserving"
     assert float(by_name["radial_clearance"].min) == 0.0
     assert by_name["radial_clearance"].unit == "m"
-    for n in PARAMETERS:
+    thermal = by_name["thermal_model"]
+    assert thermal.type == "Integer" and int(thermal.start) == 0, "isothermal by default"
+    assert float(thermal.min) == 0 and float(thermal.max) == 2
+    for n in PARAMETERS + THERMAL_PARAMETERS:
         assert by_name[n].variability == "fixed"
     # Outputs depend on all eleven inputs (direct feedthrough, no states).
     input_vars = {by_name[n] for n in INPUTS + BUSH_INPUTS}
-    assert len(md.outputs) == len(OUTPUTS) + len(EVALUATED) + len(REACTIONS)
+    assert len(md.outputs) == len(OUTPUTS) + len(EVALUATED) + len(REACTIONS) + len(THERMAL_OUTPUTS)
     for unknown in md.outputs:
         assert set(unknown.dependencies) == input_vars, unknown.variable.name

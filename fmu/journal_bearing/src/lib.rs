@@ -6,8 +6,9 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, ValueRef, Values, Variable};
-use tribodyn::fmus::bearing::{self, ports, reactions, write_ports, write_reactions, PARAMETERS};
+use tribodyn::fmus::bearing::{self, ports, reactions, thermal_parameters, thermal_ports, write_ports, write_reactions, write_thermal, PARAMETERS};
 use tribodyn::physics::bearing::frame::BushMotion;
+use tribodyn::physics::bearing::thermal::ThermalBearing;
 use tribodyn::physics::bearing::BearingFilm;
 use tribodyn::physics::bearing::short::{BearingState, JournalKinematics};
 
@@ -35,6 +36,11 @@ pub mod vr {
     pub const BUSH_ANGLE: u32 = FORCE_X + 26;
     pub const BUSH_FORCE_X: u32 = FORCE_X + 27;
     pub const BUSH_FORCE_Y: u32 = FORCE_X + 28;
+    // bush_torque is FORCE_X + 29.
+    /// Appended in 0.5.0: the thermal parameters (fmus::bearing::thermal_vr order), then the
+    /// film temperatures and heat (outputs, `FilmTemperatures::PORTS` order).
+    pub const THERMAL: u32 = FORCE_X + 30;
+    pub const FILM_TEMPERATURE: u32 = FORCE_X + 35;
 }
 
 const INPUTS: [Variable; 6] = [
@@ -67,16 +73,22 @@ const EVALUATED: [Variable; 4] = [
     Variable::output(vr::EVALUATED_X + 3, "evaluated_vy").unit("m/s", "mm/s").describe("journal_vy at which the force and coefficients hold"),
 ];
 
-static VARIABLES: [Variable; 57] = concat::<54, 3, 57>(
-    concat::<49, 5, 54>(concat::<45, 4, 49>(concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X)), EVALUATED), BUSH),
-    reactions(vr::BUSH_FORCE_X),
+static VARIABLES: [Variable; 67] = concat::<63, 4, 67>(
+    concat::<57, 6, 63>(
+        concat::<54, 3, 57>(
+            concat::<49, 5, 54>(concat::<45, 4, 49>(concat::<27, 18, 45>(concat::<21, 6, 27>(PARAMETERS, INPUTS), ports(vr::FORCE_X)), EVALUATED), BUSH),
+            reactions(vr::BUSH_FORCE_X),
+        ),
+        thermal_parameters(vr::THERMAL),
+    ),
+    thermal_ports(vr::FILM_TEMPERATURE),
 );
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearing",
     model_name: "JournalBearing",
     description: "Hydrodynamic journal bearing as a force element: journal kinematics in, film forces out",
-    version: "0.4.0",
+    version: "0.5.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -85,7 +97,7 @@ static INFO: ModelInfo = ModelInfo {
 
 #[derive(Clone)]
 pub struct JournalBearing {
-    film: BearingFilm,
+    film: ThermalBearing,
     max_film_step: f64,
 }
 
@@ -111,7 +123,8 @@ fn kinematics(values: &Values) -> (JournalKinematics, BushMotion) {
 
 /// The film's ports (turned to the user frame), the journal motion they were evaluated at and
 /// the reactions on the bush; `s` is the film's state in the bush frame.
-fn write_outputs(values: &mut Values, s: &BearingState, k: &JournalKinematics, bush: &BushMotion) {
+fn write_outputs(values: &mut Values, film: &ThermalBearing, s: &BearingState, k: &JournalKinematics, bush: &BushMotion) {
+    write_thermal(values, vr::FILM_TEMPERATURE, &film.temperatures());
     let s = bush.state_in_user_frame(s, k.bush_speed);
     write_ports(values, vr::FORCE_X, &s);
     for (i, x) in [k.x, k.y, k.vx, k.vy].into_iter().enumerate() {
@@ -126,7 +139,7 @@ impl Model for JournalBearing {
     }
 
     fn new(values: &Values, _context: &Context) -> Result<Self, String> {
-        let mut film = bearing::film(values)?;
+        let mut film = bearing::thermal_film(values, vr::THERMAL)?;
         let (k, bush) = kinematics(values);
         film.initialise(&bush.journal_in_bush_frame(&k))?;
         Ok(JournalBearing { film, max_film_step: bearing::max_film_step(values)? })
@@ -135,7 +148,7 @@ impl Model for JournalBearing {
     fn evaluate(&mut self, values: &mut Values, _time: f64) -> Result<(), ModelError> {
         let (k, bush) = kinematics(values);
         let s = self.film.evaluate(&bush.journal_in_bush_frame(&k))?;
-        write_outputs(values, &s, &k, &bush);
+        write_outputs(values, &self.film, &s, &k, &bush);
         Ok(())
     }
 
@@ -147,7 +160,7 @@ impl Model for JournalBearing {
             BearingFilm::film_steps(step, self.max_film_step).map_err(ModelError::Discard)?;
         }
         let s = self.film.advance(&bush.journal_in_bush_frame(&k), step, self.max_film_step)?;
-        write_outputs(values, &s, &k, &bush);
+        write_outputs(values, &self.film, &s, &k, &bush);
         Ok(())
     }
 
@@ -168,7 +181,12 @@ impl Model for JournalBearing {
     /// (analytic for the short bearing, the exact Jacobian of the discrete film for the finite
     /// ones): ∂F_i/∂x_j = −K_ij, ∂F_i/∂v_j = −C_ij. The film sees j − b and v_j − v_b, so the
     /// bush's position and velocity enter with +K, +C; the reactions −F with the signs turned.
+    /// With thermal_model 1 the force also moves with the film temperature, which K and C hold
+    /// fixed: the layer's central difference of the outputs is then the derivative.
     fn partial_derivative(&self, values: &Values, unknown: ValueRef, known: ValueRef) -> Option<f64> {
+        if self.film.thermal.is_some() {
+            return None;
+        }
         let (row, on_bush) = match unknown {
             vr::FORCE_X => (0, false),
             vr::FORCE_Y => (1, false),

@@ -216,3 +216,97 @@ fn outputs_are_recomputed_for_each_new_input() {
     assert!(other[0].hypot(other[1]) > 2.0 * first[0].hypot(first[1]), "{first:?} {other:?}");
     assert_eq!(first, again);
 }
+
+/// An instance with the given thermal settings (and rheology), initialised.
+fn thermal_instance<'a>(lib: &'a Library, name: &str, thermal_model: i32, rheology: i32, reals: &[(&str, f64)]) -> Instance<'a> {
+    let i = Instance::new(lib, name);
+    assert_eq!(i.set_integer(lib.vr("thermal_model"), thermal_model), OK);
+    assert_eq!(i.set_integer(lib.vr("rheology"), rheology), OK);
+    for &(n, x) in reals {
+        assert_eq!(i.set(&[lib.vr(n)], &[x]), OK, "{n} = {x}: {:?}", i.log());
+    }
+    assert_eq!(i.setup(), OK);
+    assert_eq!(i.enter(), OK);
+    i
+}
+
+/// Thermal settings that cannot work are refused, each with its reason: out of the declared
+/// range at fmi2SetReal, the rest at initialisation.
+#[test]
+fn bad_thermal_settings_are_refused_with_a_reason() {
+    let _serial = tribodyn::master::conformance::serial();
+    let lib = library();
+    let i = Instance::new(lib, "negative_flow");
+    assert_eq!(i.set(&[lib.vr("supply_flow")], &[-1e-6]), ERROR);
+    assert_logged(&i, "'supply_flow' = -0.000001 is below its minimum 0");
+    let i = Instance::new(lib, "share_above_one");
+    assert_eq!(i.set(&[lib.vr("conduction_share")], &[1.5]), ERROR);
+    assert_logged(&i, "'conduction_share' = 1.5 is above its maximum 1");
+    let i = Instance::new(lib, "share_below_zero");
+    assert_eq!(i.set(&[lib.vr("conduction_share")], &[-0.1]), ERROR);
+    assert_logged(&i, "'conduction_share' = -0.1 is below its minimum 0");
+    let i = Instance::new(lib, "thermal_three");
+    assert_eq!(i.set_integer(lib.vr("thermal_model"), 3), ERROR);
+    assert_logged(&i, "'thermal_model' = 3 is above its maximum 2");
+
+    let i = thermal_instance(lib, "thd", 2, 1, &[]);
+    assert_eq!(i.exit(), ERROR);
+    assert_logged(&i, "thermal_model 2 (thermohydrodynamic film) is not implemented yet");
+    let i = thermal_instance(lib, "constant_viscosity", 1, 0, &[]);
+    assert_eq!(i.exit(), ERROR);
+    assert_logged(&i, "set rheology 1 (SAE 20W50) or 2 (Vogel)");
+    let i = thermal_instance(lib, "zero_kelvin", 1, 1, &[("supply_temperature", 0.0)]);
+    assert_eq!(i.exit(), ERROR);
+    assert_logged(&i, "supply_temperature must be finite and > 0 K, got 0");
+    let i = thermal_instance(lib, "no_density", 1, 1, &[("oil_density", 0.0)]);
+    assert_eq!(i.exit(), ERROR);
+    assert_logged(&i, "oil_density must be finite and > 0, got 0");
+    // The centred journal of the short bearing has no side flow: without a supply flow nothing
+    // carries the heat away.
+    let i = thermal_instance(lib, "no_flow", 1, 1, &[]);
+    assert_eq!(i.exit(), ERROR);
+    assert_logged(&i, "no oil flow carries the film's heat");
+    // thermal_model 0 ignores the thermal parameters (in their declared ranges), as before.
+    let i = thermal_instance(lib, "isothermal", 0, 0, &[("supply_temperature", 0.0), ("oil_density", 0.0)]);
+    assert_eq!(i.exit(), OK, "{:?}", i.log());
+}
+
+/// With thermal_model 1 the directional derivatives are the layer's central differences of the
+/// outputs (the force moves with the film temperature too), and match the test's own differences
+/// through the C API to 1e-6 of the column (two central differences of different steps, each
+/// with the root's T_f to ~1e-10 K, ~3e-12 of the force; measured 2.8e-9); stiffness_xx, at the
+/// film temperature held, is 0.9 % off the total −dFx/dx here (5.90e8 vs 5.85e8 N/m).
+#[test]
+fn thermal_directional_derivatives_are_the_total_derivative() {
+    let _serial = tribodyn::master::conformance::serial();
+    let lib = library();
+    let i = thermal_instance(lib, "thermal_directional", 1, 1, &[("supply_flow", 1e-6), ("supply_temperature", 353.15)]);
+    assert_eq!(i.exit(), OK, "{:?}", i.log());
+    let ins = inputs(lib);
+    let base = orbit(3);
+    assert_eq!(i.set(&ins, &base), OK);
+    let unknowns: Vec<u32> = ["force_x", "force_y", "film_temperature", "heat_to_oil"].iter().map(|n| lib.vr(n)).collect();
+    let mut worst: f64 = 0.0;
+    for (k, &known) in ins.iter().enumerate().take(4) {
+        let (s, d) = i.directional(&unknowns, &[known], &[1.0]);
+        assert_eq!(s, OK, "{:?}", i.log());
+        let delta = 1e-6 * base[k].abs().max(if k < 2 { C } else { 1e-3 });
+        let at = |x: f64| {
+            let mut v = base.clone();
+            v[k] = x;
+            assert_eq!(i.set(&ins, &v), OK);
+            i.get(&unknowns).1
+        };
+        let (p, m) = (at(base[k] + delta), at(base[k] - delta));
+        assert_eq!(i.set(&ins, &base), OK);
+        for j in 0..2 {
+            let fd = (p[j] - m[j]) / (2.0 * delta);
+            let scale = d[0].abs().max(d[1].abs());
+            worst = worst.max((d[j] - fd).abs() / scale);
+            assert!((d[j] - fd).abs() <= 1e-6 * scale, "d{}/d{}: {} vs {fd}", j, INPUTS[k], d[j]);
+        }
+    }
+    let (_, dx) = i.directional(&unknowns, &[ins[0]], &[1.0]);
+    let k_xx = i.get(&[lib.vr("stiffness_xx")]).1[0];
+    println!("worst column error {worst:.1e}; -dFx/dx total {:.4e} N/m vs stiffness_xx at T_f held {k_xx:.4e} N/m", -dx[0]);
+}

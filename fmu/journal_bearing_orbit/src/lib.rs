@@ -4,8 +4,8 @@
 
 use tribodyn::fmi2::variables::concat;
 use tribodyn::fmi2::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Values, Variable};
-use tribodyn::fmus::bearing::{self, ports, reactions, write_ports, write_reactions, ORBIT_PARAMETERS, PARAMETERS};
-use tribodyn::physics::bearing::BearingFilm;
+use tribodyn::fmus::bearing::{self, ports, reactions, thermal_parameters, thermal_ports, write_ports, write_reactions, write_thermal, ORBIT_PARAMETERS, PARAMETERS};
+use tribodyn::physics::bearing::thermal::ThermalBearing;
 use tribodyn::physics::bearing::orbit::{Drive, Film, Journal, Orbit};
 use tribodyn::physics::bearing::short::{BearingState, JournalKinematics};
 
@@ -28,6 +28,10 @@ pub mod vr {
     pub const LOAD_TIME: u32 = FORCE_X + 24;
     /// Appended in 0.5.0: the reactions on the bush.
     pub const BUSH_FORCE_X: u32 = FORCE_X + 25;
+    /// Appended in 0.6.0: the thermal parameters (fmus::bearing::thermal_vr order), then the
+    /// film temperatures and heat (outputs, `FilmTemperatures::PORTS` order).
+    pub const THERMAL: u32 = FORCE_X + 28;
+    pub const FILM_TEMPERATURE: u32 = FORCE_X + 33;
 }
 
 const INPUTS: [Variable; 4] = [
@@ -53,19 +57,25 @@ const LOAD_RATE: [Variable; 3] = [
     Variable::input(vr::LOAD_TIME, "load_time", 0.0).si("s").describe("The time at which load and load rate hold (the sender's time: connect it with the rates)"),
 ];
 
-static VARIABLES: [Variable; 57] = concat::<54, 3, 57>(
-    concat::<51, 3, 54>(
-        concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL),
-        LOAD_RATE,
+static VARIABLES: [Variable; 67] = concat::<63, 4, 67>(
+    concat::<57, 6, 63>(
+        concat::<54, 3, 57>(
+            concat::<51, 3, 54>(
+                concat::<47, 4, 51>(concat::<29, 18, 47>(concat::<25, 4, 29>(concat::<21, 4, 25>(PARAMETERS, ORBIT_PARAMETERS), INPUTS), ports(vr::FORCE_X)), JOURNAL),
+                LOAD_RATE,
+            ),
+            reactions(vr::BUSH_FORCE_X),
+        ),
+        thermal_parameters(vr::THERMAL),
     ),
-    reactions(vr::BUSH_FORCE_X),
+    thermal_ports(vr::FILM_TEMPERATURE),
 );
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "JournalBearingOrbit",
     model_name: "JournalBearingOrbit",
     description: "Dynamically loaded journal bearing: applied load in, journal orbit and film outputs out",
-    version: "0.5.0",
+    version: "0.6.0",
     variables: &VARIABLES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.1, step_size: 1e-4 },
     documentation: include_str!("../documentation.html"),
@@ -74,7 +84,7 @@ static INFO: ModelInfo = ModelInfo {
 
 #[derive(Clone)]
 pub struct JournalBearingOrbit {
-    film: BearingFilm,
+    film: ThermalBearing,
     orbit: Orbit,
     journal: Journal,
 }
@@ -118,7 +128,7 @@ impl Model for JournalBearingOrbit {
     }
 
     fn new(v: &Values, _context: &Context) -> Result<Self, String> {
-        let mut film = bearing::film(v)?;
+        let mut film = bearing::thermal_film(v, vr::THERMAL)?;
         let (orbit, journal) = bearing::orbit(v)?;
         film.initialise(&JournalKinematics {
             x: journal.position[0],
@@ -134,6 +144,8 @@ impl Model for JournalBearingOrbit {
     fn evaluate(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
         let (journal, s) = self.current(v, time)?;
         write_ports(v, vr::FORCE_X, &s);
+        // The temperatures of the film call that gave `s` (its last).
+        write_thermal(v, vr::FILM_TEMPERATURE, &self.film.temperatures());
         // The bush centre is the origin of the orbit's frame.
         write_reactions(v, vr::BUSH_FORCE_X, &s, journal.position);
         let outputs = [

@@ -16,9 +16,12 @@
 //! g(T_s) = (1 − α) P ≥ 0; at the rise of the film at µ(T_s), T_1 = T_s + (1 − α) P_s / (2 ρ c_p Q_s),
 //! g ≤ 0 because P falls as µ falls (and Q does not fall): the root is bracketed and, g falling,
 //! unique. It is found by Illinois false position at every evaluation rather than carried as a
-//! state: the oil crosses the film in milliseconds (a transit of 2πR/(ωR/2), 70 ms at rest speed
-//! 1 rad/s, under 1 ms at engine speeds), far below an engine cycle, so the film's temperature
-//! follows its power at once.
+//! state, as the method is stated: for a steady load and speed this is its steady state. The
+//! film's own heat capacity turns over in V/Q, its volume 2πRLc over its flow (66 ms for the
+//! default bearing at ε = 0.5 and 1800 rpm; the oil's circumferential transit, 4π/ω, is as long)
+//! — the length of a four-stroke cycle, not far below it. Under a cyclic load the temperature
+//! here therefore follows the instantaneous power, and its swing over a cycle is an upper bound
+//! of the film's; the walls' heat capacity, not modelled, damps it further.
 //!
 //! The stiffness and damping returned are the film's at the solved T_f held fixed (the film's
 //! own Jacobian at µ(T_f)), not the total derivative through T_f: the force returned is exactly
