@@ -1,0 +1,85 @@
+"""thermal_model 1 (effective temperature) through both bearing FMUs in fmpy: the heat balance
+(1 − α) P = ρ c_p Q (T_out − T_s), Q = side_flow + supply_flow, and T_f = (T_s + T_out)/2 from the
+outputs alone, for every film model; a hotter film gives less friction than the isothermal
+film at the supply temperature; thermal_model 0 reports the oil temperature and no heat."""
+
+import math
+
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import FMU_DIR, JOURNAL_BEARING_FMU, RADIAL_CLEARANCE
+
+ORBIT_FMU = FMU_DIR / "JournalBearingOrbit.fmu"
+T_S = 353.15  # 80 °C supply
+RHO, CP = 860.0, 2000.0  # the defaults of oil_density and oil_specific_heat
+THERMAL = ["film_temperature", "max_film_temperature", "outlet_temperature", "heat_to_oil"]
+PORTS = ["power_loss", "side_flow", "friction_torque", "force_x", "force_y", "eccentricity_ratio"] + THERMAL
+
+
+def thermal(supply_flow, alpha, **extra):
+    return {"thermal_model": 1, "rheology": 1, "supply_temperature": T_S, "supply_flow": supply_flow,
+            "conduction_share": alpha, "oil_density": RHO, "oil_specific_heat": CP, **extra}
+
+
+def finite(model):
+    # The finite films fed at 1 bar through an axial groove on the maximum-film line.
+    return {"model": model, "supply": 1, "supply_pressure": 1e5, "groove_angle": math.pi} if model else {}
+
+
+def assert_balance(out, supply_flow, alpha):
+    # (1) to 1e-6 relative: the outlet is computed from these P and Q (JournalBearing: measured
+    # 1.5e-15); (2) to 1e-6 of the rise (the root's bracket 1e-8 K on rises of 10–63 K; measured
+    # 1.1e-10).
+    q = max(out["side_flow"], 0.0) + supply_flow
+    rise = out["outlet_temperature"] - T_S
+    assert rise > 1.0, out
+    assert RHO * CP * q * rise == pytest.approx((1 - alpha) * out["power_loss"], rel=1e-6)
+    assert out["heat_to_oil"] == pytest.approx((1 - alpha) * out["power_loss"], rel=1e-12)
+    assert out["film_temperature"] == pytest.approx(T_S + 0.5 * rise, abs=1e-6 * rise)
+    assert out["max_film_temperature"] == out["outlet_temperature"]
+
+
+def journal_bearing(start):
+    r = simulate_fmu(str(JOURNAL_BEARING_FMU), stop_time=1e-4, output_interval=1e-4, start_values=start, output=PORTS)
+    return {k: float(r[-1][k]) for k in PORTS}
+
+
+@pytest.mark.parametrize("model", [0, 1, 2])
+@pytest.mark.parametrize("eps,speed", [(0.5, 188.5), (0.8, 500.0)])
+@pytest.mark.parametrize("supply_flow,alpha", [(0.0, 0.0), (2e-6, 0.3)])
+def test_journal_bearing_heat_balance_from_the_outputs(model, eps, speed, supply_flow, alpha):
+    at = {"journal_x": 0.6 * eps * RADIAL_CLEARANCE, "journal_y": -0.8 * eps * RADIAL_CLEARANCE,
+          "journal_speed": speed, **finite(model)}
+    out = journal_bearing({**at, **thermal(supply_flow, alpha)})
+    assert_balance(out, supply_flow, alpha)
+    # A hotter film is thinner: less friction than the isothermal film at the supply temperature.
+    cold = journal_bearing({**at, "rheology": 1, "oil_temperature": T_S})
+    assert abs(out["friction_torque"]) < abs(cold["friction_torque"])
+    assert out["power_loss"] < cold["power_loss"]
+    assert cold["film_temperature"] == T_S and cold["heat_to_oil"] == 0.0
+    # The same film at the viscosity of the film temperature is the thermal film (1e-9: µ(T_f)
+    # recomputed here in Python differs in its last bits, and a finite solve may warm start from
+    # another active set; measured 1.8e-14).
+    mu = 0.056e-3 * math.exp(1255.5 / (out["film_temperature"] - 273.15 + 117.7))
+    iso = journal_bearing({**at, "viscosity": mu})
+    for k in ["force_x", "force_y", "power_loss"]:
+        assert iso[k] == pytest.approx(out[k], rel=1e-9)
+
+
+@pytest.mark.parametrize("model", [0, 1, 2])
+def test_orbit_heat_balance_from_the_outputs(model):
+    # A massless journal under 800 N at 1800 rpm from the centre, 5 ms: at every output the
+    # balance holds; the film settles hotter than the supply and rubs less than at T_s.
+    supply_flow, alpha = 1e-6, 0.2
+    load = {"load_x": 800.0, "load_y": -300.0, "journal_speed": 188.5, **finite(model)}
+    names = PORTS + ["journal_x", "journal_y"]
+    hot = simulate_fmu(str(ORBIT_FMU), stop_time=5e-3, output_interval=5e-4,
+                       start_values={**load, **thermal(supply_flow, alpha)}, output=names)
+    for row in hot[1:]:
+        assert_balance({k: float(row[k]) for k in names}, supply_flow, alpha)
+    cold = simulate_fmu(str(ORBIT_FMU), stop_time=5e-3, output_interval=5e-4,
+                        start_values={**load, "rheology": 1, "oil_temperature": T_S}, output=names)
+    assert abs(hot[-1]["friction_torque"]) < abs(cold[-1]["friction_torque"])
+    assert hot[-1]["film_temperature"] > T_S
+    assert all(row["film_temperature"] == T_S and row["heat_to_oil"] == 0.0 for row in cold)
