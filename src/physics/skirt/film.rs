@@ -2278,6 +2278,100 @@ mod tests {
     // 12. Timing (ignored): one thrust-panel solve as in `loads` (the film of the default skirt
     //     at a drifting position, the kernel warm-started) and one full `loads`, the minimum and
     //     median of 15 batches, in thread CPU time (other load on the machine does not count). cargo test --release --lib skirt_film -- --ignored --nocapture timing
+    // 7d. Greenwood–Tripp on compliant panels (issue 22, item 5). The CRF450R skirt with the
+    //     3 mm uniform wall (compliance 1) and a 4.5 mm wall given as a matrix (compliance 2),
+    //     pushed towards thrust from 14 µm in 0.5 µm steps (each from the last: a cold start at
+    //     the thin films fails), at rest and at 8 m/s, at every state: each node's p_a equals
+    //     K E' F_{5/2}(h/σ) (GT-1) at the DEFLECTED gap h = h_centred − e cosψ + δ (G-1), F_{5/2}
+    //     by the independent quadrature of contact.rs, to 1e-6 relative (what its Hermite table
+    //     is tested to; measured ≤ 9.9e-9 where λ ≤ 4); p_a ≥ 0; δ is C(p + p_a) to the film's
+    //     tolerance and reaches 11–14 µm, so the undeflected gap would fail this. The asperity
+    //     force is −Σ_panels ∫∫ p_a cosψ dA of those nodal pressures with the panel's
+    //     quadrature (1e-6, measured ≤ 5.6e-7), and negative: a thrust-side contact pushes the
+    //     piston towards anti-thrust (+y is thrust); positive on the mirrored path towards
+    //     anti-thrust (at rest, the same figures). At rest (p = 0: no sliding, no squeeze) the
+    //     asperities carry the whole normal load (share 1 to 1e-12). Sliding, the film carries
+    //     most of it; asperity share of the normal load measured at λ ≈ 2, 1.5, the smallest:
+    //     3 mm wall 0.17 %, 1.2 %, 2.8 % at λ = 1.13 (F_a = −104 N of −3684 N); 4.5 mm wall
+    //     0.04 %, 0.2 %, 1.5 % at λ = 0.97 — the issue's "near zero and slightly negative".
+    //     Smallest λ reached (3 mm, 4.5 mm): at rest 0.79, 0.61; at 8 m/s 1.13, 0.97 (0.5 µm
+    //     further needs more than the pressure map's ceiling).
+    #[test]
+    fn greenwood_tripp_on_compliant_panels_is_the_closed_form_at_the_deflected_gap() {
+        let wall = |t: f64| SkirtCompliance::UniformWall { thickness: t, youngs_modulus: 70e9, poisson_ratio: 0.33 };
+        let base = SkirtParameters::default();
+        let (ni, nc, w, r) = (base.nodes_axial, base.nodes_circumferential, base.skirt_arc_length, base.bore_radius);
+        let matrix = SkirtCompliance::Matrix(Arc::new(ComplianceMatrix::uniform_wall(ni, nc, w, r, 4.5e-3, 70e9, 0.33).unwrap()));
+        // (compliance, sliding speed, +1 towards thrust or −1 anti-thrust, last |e|, the
+        // smallest min λ the path must reach)
+        let cases = [(wall(3e-3), 0.0, 1.0, 29e-6, 1.0), (wall(3e-3), 8.0, 1.0, 31e-6, 1.15), (wall(3e-3), 0.0, -1.0, 29e-6, 1.0), (matrix.clone(), 0.0, 1.0, 28e-6, 1.0), (matrix, 8.0, 1.0, 30e-6, 1.0)];
+        for (compliance, v, towards, e_last, lambda_target) in cases {
+            let par = SkirtParameters { compliance, ..SkirtParameters::default() };
+            let (sigma, l) = (par.roughness, par.skirt_length);
+            let ke = par.asperity.k() * par.asperity.composite_modulus;
+            let mut f = SkirtFilm::new(par.clone()).unwrap();
+            let (mut lambda_max, mut lambda_min, mut worst_node, mut worst_force, mut most_deflection) = (0.0f64, f64::INFINITY, 0.0f64, 0.0f64, 0.0f64);
+            let mut k = 0;
+            loop {
+                let e = towards * (14e-6 + k as f64 * 0.5e-6);
+                if e.abs() > e_last + 1e-12 {
+                    break;
+                }
+                k += 1;
+                let loads = f.loads(&pos(e, e, 0.0, 0.0), &op(v)).unwrap();
+                assert_deflection_is_compliance_times_load(&f);
+                let (mut force, mut asperity_normal) = (0.0, 0.0);
+                for pan in &f.panels {
+                    let qw = pan.k.quadrature_weights();
+                    // The solved half panel's weights: half the panel's area.
+                    assert!(rel(2.0 * qw.iter().sum::<f64>(), l * w) < 1e-12);
+                    for q in 0..pan.p.len() {
+                        let (i, j) = (q / f.layout.nj, q % f.layout.nj);
+                        let psi = (pan.k.node_z(j) - 0.5 * w) / r;
+                        let c = pan.side * psi.cos();
+                        // (G-1) with the deflection the film carries.
+                        let gap = par.centred_gap(l - pan.k.node_x(i), psi) - e * c + pan.deflection[q];
+                        let lambda = gap / sigma;
+                        // Beyond λ = 40 F_{5/2} < e^{−800} is 0 in f64 (skips the costly quadrature).
+                        let exact = if lambda < 40.0 { ke * contact::greenwood_tripp_integral(2.5, lambda) } else { 0.0 };
+                        let got = pan.asperity[q];
+                        assert!(got >= 0.0 && exact >= 0.0, "v {v} e {e}: p_a {got} at node {q}");
+                        let error = (got - exact).abs();
+                        // Past λ ≈ 6 (p_a < 1e-3 Pa) the table's relative error grows as (λΔλ)⁴/384.
+                        assert!(error <= 1e-6 * exact + 1e-9, "v {v} e {e} node {q} λ {lambda}: p_a {got:e} vs K E' F_5/2 {exact:e}");
+                        if lambda <= 4.0 {
+                            worst_node = worst_node.max(error / exact);
+                        }
+                        if pan.side == towards {
+                            most_deflection = most_deflection.max(pan.deflection[q]);
+                        }
+                        force -= 2.0 * exact * c * qw[q];
+                        asperity_normal += 2.0 * got * c.abs() * qw[q];
+                    }
+                }
+                let (near, far) = if towards > 0.0 { (loads.min_film_thrust, loads.min_film_antithrust) } else { (loads.min_film_antithrust, loads.min_film_thrust) };
+                let lambda = near / sigma;
+                assert!(near >= 0.0 && far > near);
+                if force != 0.0 {
+                    assert!(loads.asperity_force * towards < 0.0 && (loads.asperity_force - force).abs() <= 1e-6 * force.abs(), "v {v} e {e}: {} vs {force}", loads.asperity_force);
+                    worst_force = worst_force.max(rel(loads.asperity_force, force));
+                }
+                let share = asperity_normal / (loads.normal_force_thrust + loads.normal_force_antithrust);
+                if v == 0.0 && lambda < 3.0 {
+                    assert!(loads.hydrodynamic_force == 0.0 && (share - 1.0).abs() < 1e-12, "at rest the asperities carry all: share {share}, {loads:?}");
+                }
+                if lambda < 3.0 {
+                    eprintln!("GT compliant v {v} e {:.1} µm: λ {lambda:.3}, asperity share {share:.3e}, F_a {:.2} N of {:.2} N", e * 1e6, loads.asperity_force, loads.force);
+                }
+                lambda_max = lambda_max.max(lambda);
+                lambda_min = lambda_min.min(lambda);
+            }
+            assert!(lambda_max > 2.5 && lambda_min < lambda_target, "v {v}: λ from {lambda_max} to {lambda_min}");
+            assert!(most_deflection > 2e-6, "the deflection is {most_deflection:e} m");
+            eprintln!("GT compliant v {v}: λ {lambda_max:.2} to {lambda_min:.3}, node p_a {worst_node:.1e}, force {worst_force:.1e}, largest deflection on the contact side {:.2} µm", most_deflection * 1e6);
+        }
+    }
+
     #[test]
     #[ignore]
     #[cfg(unix)] // clock_gettime's thread CPU clock is POSIX
