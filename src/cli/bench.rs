@@ -294,9 +294,9 @@ fn bench(fmu_dir: &Path) -> Result<(), String> {
 }
 
 /// The bundled default engine system, its default experiment and master settings (Gauss–Seidel),
-/// on one thread per core and on one (the default), alternately five times each: the median
-/// wall time per cycle on one, the median real-time factor of each, and the speed-up between
-/// them (the ratio of the medians, measured in the same run so the machine's drift falls on both).
+/// on one thread (the default) and on one per core, five times each: the median wall time per
+/// cycle on one, the median real-time factor of each, and the speed-up between them (the ratio
+/// of the medians).
 fn bench_engine() -> Result<(), String> {
     use tribodyn::master::cosim::{self, Loaded, Settings};
     let system = tribodyn::master::system::System::read(Path::new(DEFAULT_SYSTEM))?;
@@ -311,12 +311,15 @@ fn bench_engine() -> Result<(), String> {
         let report = tribodyn::master::engine::Report::new(&system, &loaded, &run)?;
         Ok((run.wall_seconds / (stop / report.cycle_time), run.real_time_factor()))
     };
+    // The serial runs first, then the threaded ones: no run follows a pool's winding down.
     let (mut per_cycle, mut rtf, mut rtf_serial) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..5 {
-        rtf.push(once(&threads)?.1);
         let (wall, r) = once(&serial)?;
         per_cycle.push(wall);
         rtf_serial.push(r);
+    }
+    for _ in 0..5 {
+        rtf.push(once(&threads)?.1);
     }
     let (rtf, rtf_serial) = (median(rtf), median(rtf_serial));
     json_line("engine_cycle_wall_s", median(per_cycle), "s");
