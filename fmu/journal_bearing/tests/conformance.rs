@@ -6,6 +6,20 @@ use std::path::Path;
 use std::sync::OnceLock;
 use tribodyn::master::conformance::{assert_logged, build_and_load, Drive, Instance, Library, ERROR, OK};
 
+/// The central difference of `unknowns` in input `k` of `ins` about `base` with step `delta`,
+/// through the C API; the inputs are set back to `base`.
+fn central_difference(i: &Instance, ins: &[u32], base: &[f64], unknowns: &[u32], k: usize, delta: f64) -> Vec<f64> {
+    let at = |x: f64| {
+        let mut v = base.to_vec();
+        v[k] = x;
+        assert_eq!(i.set(ins, &v), OK);
+        i.get(unknowns).1
+    };
+    let (p, m) = (at(base[k] + delta), at(base[k] - delta));
+    assert_eq!(i.set(ins, base), OK);
+    p.iter().zip(&m).map(|(p, m)| (p - m) / (2.0 * delta)).collect()
+}
+
 fn library() -> &'static Library {
     static LIB: OnceLock<Library> = OnceLock::new();
     LIB.get_or_init(|| {
@@ -87,16 +101,8 @@ fn directional_derivatives_match_finite_differences() {
         let (s, d) = i.directional(&unknowns, &[known], &[1.0]);
         assert_eq!(s, OK, "{:?}", i.log());
         let delta = 1e-6 * base[k].abs().max(if k < 2 { C } else if k < 4 { 1e-3 } else { 1.0 });
-        let at = |x: f64| {
-            let mut v = base.clone();
-            v[k] = x;
-            assert_eq!(i.set(&ins, &v), OK);
-            i.get(&unknowns).1
-        };
-        let (p, m) = (at(base[k] + delta), at(base[k] - delta));
-        assert_eq!(i.set(&ins, &base), OK);
-        for (j, dj) in d.iter().enumerate() {
-            let fd = (p[j] - m[j]) / (2.0 * delta);
+        let fd = central_difference(&i, &ins, &base, &unknowns, k, delta);
+        for (j, (dj, fd)) in d.iter().zip(&fd).enumerate() {
             let scale = fd.abs().max(d.iter().map(|x| x.abs()).fold(0.0, f64::max) * 1e-6).max(1e-300);
             assert!((dj - fd).abs() <= 1e-5 * scale, "d{}/d{}: {dj} vs {fd}", j, INPUTS[k]);
         }
@@ -132,18 +138,10 @@ fn directional_derivatives_with_a_moving_turned_bush() {
         assert_eq!(s, OK, "{:?}", i.log());
         let nominal = match k { 0 | 1 | 4 | 5 => C, 2 | 3 | 6 | 7 => 1e-3, _ => 1.0 };
         let delta = 1e-6 * nominal.max(if k == 8 || k == 9 { base[k].abs() } else { 0.0 });
-        let at = |x: f64| {
-            let mut v = base.clone();
-            v[k] = x;
-            assert_eq!(i.set(&ins, &v), OK);
-            i.get(&unknowns).1
-        };
-        let (p, m) = (at(base[k] + delta), at(base[k] - delta));
-        assert_eq!(i.set(&ins, &base), OK);
+        let fd = central_difference(&i, &ins, &base, &unknowns, k, delta);
         let scale = d.iter().map(|x| x.abs()).fold(0.0, f64::max);
         assert!(scale > 0.0, "d/d{}", names[k]);
-        for (j, dj) in d.iter().enumerate() {
-            let fd = (p[j] - m[j]) / (2.0 * delta);
+        for (j, (dj, fd)) in d.iter().zip(&fd).enumerate() {
             assert!((dj - fd).abs() <= 1e-5 * scale, "d{}/d{}: {dj} vs {fd}", j, names[k]);
         }
         // Newton's third law holds for the derivatives too.
@@ -291,16 +289,9 @@ fn thermal_directional_derivatives_are_the_total_derivative() {
         let (s, d) = i.directional(&unknowns, &[known], &[1.0]);
         assert_eq!(s, OK, "{:?}", i.log());
         let delta = 1e-6 * base[k].abs().max(if k < 2 { C } else { 1e-3 });
-        let at = |x: f64| {
-            let mut v = base.clone();
-            v[k] = x;
-            assert_eq!(i.set(&ins, &v), OK);
-            i.get(&unknowns).1
-        };
-        let (p, m) = (at(base[k] + delta), at(base[k] - delta));
-        assert_eq!(i.set(&ins, &base), OK);
+        let fd = central_difference(&i, &ins, &base, &unknowns, k, delta);
         for j in 0..2 {
-            let fd = (p[j] - m[j]) / (2.0 * delta);
+            let fd = fd[j];
             let scale = d[0].abs().max(d[1].abs());
             worst = worst.max((d[j] - fd).abs() / scale);
             assert!((d[j] - fd).abs() <= 1e-6 * scale, "d{}/d{}: {} vs {fd}", j, INPUTS[k], d[j]);
