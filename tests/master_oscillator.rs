@@ -227,3 +227,84 @@ fn a_connections_factor_and_offset_reach_every_coupling() {
     let implicit = error(&settings(Algorithm::LinearImplicit, 1, 1e-3));
     assert!(implicit < held / 100.0, "{implicit} vs {held}");
 }
+
+/// The oscillator cut into a cascade: only a.coupling_force → b.coupling_force stays, so a sees
+/// x2 = v2 = 0 (their start values) and b is driven by kc x1(t) with no feedback.
+fn cascade() -> tribodyn::master::system::System {
+    let mut system = system();
+    system.connections.retain(|c| c.from_component == "a");
+    assert_eq!(system.connections.len(), 1);
+    system
+}
+
+/// The cascade's exact x1 and x2 (case 1, undamped): m1 ẍ1 = −(k1 + kc) x1 gives
+/// x1 = v1(0)/ωa sin ωa t; m2 ẍ2 = −k2 x2 + kc x1 has the particular solution P sin ωa t,
+/// P = kc v1(0) / (ωa (k2 − m2 ωa²)), plus D sin ωb t for x2(0) = 0, D = (v2(0) − P ωa)/ωb.
+fn cascade_exact(t: f64) -> (f64, f64) {
+    let c = TwoMass::case(1);
+    let [_, v1, _, v2] = TwoMass::START;
+    let (wa, wb) = (((c.k1 + c.kc) / c.m1).sqrt(), (c.k2 / c.m2).sqrt());
+    let p = c.kc * v1 / (wa * (c.k2 - c.m2 * wa * wa));
+    let d = (v2 - p * wa) / wb;
+    (v1 / wa * (wa * t).sin(), p * (wa * t).sin() + d * (wb * t).sin())
+}
+
+/// The signed error of x2 at every row of the cascade with held inputs; a's x1 is checked exact
+/// (it steps free), so b's error is the coupling's alone.
+fn cascade_error(system: &tribodyn::master::system::System, algorithm: Algorithm, step: f64) -> Vec<f64> {
+    let loaded = Loaded::load(system).unwrap();
+    let run = simulate(system, &loaded, &settings(algorithm, 0, step), 0.0, STOP, &["a.x1".into(), "b.x2".into()]).unwrap();
+    run.rows
+        .iter()
+        .map(|r| {
+            let (x1, x2) = cascade_exact(r[0]);
+            assert!((r[1] - x1).abs() < 1e-9, "a steps free: x1 {} against {x1} at {}", r[1], r[0]);
+            r[2] - x2
+        })
+        .collect()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn largest(e: impl Iterator<Item = f64>) -> f64 {
+    e.map(f64::abs).fold(0.0, f64::max)
+}
+
+// Gauss–Seidel told from Jacobi on the cascade. With held inputs b steps over [t, t + H] under
+// F(t) (Jacobi) or F(t + H) (Gauss–Seidel, a first): input errors F(t) − F(t + τ) ≈ −Ḟ τ and
+// F(t + H) − F(t + τ) ≈ Ḟ (H − τ), whose integrals over the step are −Ḟ H²/2 and +Ḟ H²/2. b is
+// linear, so its global errors are the response to these: the derived factor is
+// e_GS = −e_J + O(H²), each e O(H). The signed ratio r = e_GS·e_J / e_J·e_J is then −1 (a
+// Gauss–Seidel degraded to Jacobi gives +1; max |e| alone cannot tell them apart), and
+// |r + 1| ≤ ‖e_GS + e_J‖ / ‖e_J‖ = O(H) by Cauchy–Schwarz: that bound at 1 ms (9.7e−3) sets
+// the tolerance 0.01. Measured r −1.000083 at 1 ms and −1.000053 at 0.5 ms (+1.000000 with
+// Gauss–Seidel fed from the history only: this test fails, the others pass). The orders: log2
+// of the halving ratio off 1 by about the relative O(H²) part over 2 ln 2 (≈ 7e−3), within
+// 0.05 (measured J 1.0005, GS 0.9994); e_GS + e_J second order within 0.1 (2.0000).
+#[test]
+fn gauss_seidel_and_jacobi_errors_are_opposite_on_a_cascade() {
+    let system = cascade();
+    let steps = [1e-3, 5e-4];
+    let mut sums = Vec::new();
+    let mut jacobi = Vec::new();
+    let mut gauss_seidel = Vec::new();
+    for h in steps {
+        let (ej, eg) = (cascade_error(&system, Algorithm::Jacobi, h), cascade_error(&system, Algorithm::GaussSeidel, h));
+        let r = dot(&eg, &ej) / dot(&ej, &ej);
+        let sum: Vec<f64> = ej.iter().zip(&eg).map(|(j, g)| j + g).collect();
+        let bound = (dot(&sum, &sum) / dot(&ej, &ej)).sqrt();
+        eprintln!("H {h:e}: max |e_J| {:.4e}, max |e_GS| {:.4e}, r {r:.6}, bound {bound:.2e}, max |e_J + e_GS| {:.3e}", largest(ej.iter().copied()), largest(eg.iter().copied()), largest(sum.iter().copied()));
+        assert!((r + 1.0).abs() < 0.01, "H {h}: e_GS / e_J = {r}");
+        jacobi.push(largest(ej.into_iter()));
+        gauss_seidel.push(largest(eg.into_iter()));
+        sums.push(largest(sum.into_iter()));
+    }
+    for k in 0..steps.len() - 1 {
+        let order = |e: &[f64]| (e[k] / e[k + 1]).log2();
+        eprintln!("H {:e} → {:e}: orders J {:.4}, GS {:.4}, sum {:.4}", steps[k], steps[k + 1], order(&jacobi), order(&gauss_seidel), order(&sums));
+        assert!((order(&jacobi) - 1.0).abs() < 0.05 && (order(&gauss_seidel) - 1.0).abs() < 0.05, "first order");
+        assert!((order(&sums) - 2.0).abs() < 0.1, "the sum second order");
+    }
+}
