@@ -1038,21 +1038,25 @@ impl<'a> Master<'a> {
         // One member steps on this thread, the others on the pool's workers; this thread
         // then waits only for what is left when its own step is done.
         let rates = &self.rates;
-        let mut picked: Vec<(usize, &mut Slave<'a>)> = self.slaves.iter_mut().enumerate().filter(|(i, _)| members.contains(i)).collect();
-        let mut statuses = vec![sys::fmi2Status_fmi2OK; picked.len()];
-        let ((i0, s0), others) = picked.split_first_mut().expect("two members or more");
-        let (status0, status_rest) = statuses.split_first_mut().expect("as many as the members");
+        let mut statuses = vec![sys::fmi2Status_fmi2OK; self.slaves.len()];
+        let mut picked: Vec<(f64, &mut Slave<'a>, &mut sys::fmi2Status)> = self
+            .slaves
+            .iter_mut()
+            .zip(statuses.iter_mut())
+            .enumerate()
+            .filter(|(i, _)| members.contains(i))
+            .map(|(i, (s, status))| (rates[i] as f64 * h, s, status))
+            .collect();
+        let ((h0, s0, status0), others) = picked.split_first_mut().expect("two members or more");
         pool.in_place_scope(|scope| {
-            for ((i, s), status) in others.iter_mut().zip(status_rest.iter_mut()) {
-                let h_i = rates[*i] as f64 * h;
-                scope.spawn(move |_| *status = s.do_step_status(t, h_i));
+            for (h_i, s, status) in others.iter_mut() {
+                let h_i = *h_i;
+                scope.spawn(move |_| **status = s.do_step_status(t, h_i));
             }
-            *status0 = s0.do_step_status(t, rates[*i0] as f64 * h);
+            **status0 = s0.do_step_status(t, *h0);
         });
-        let stepped: Vec<usize> = picked.iter().map(|(i, _)| *i).collect();
         for &i in members {
-            let k = stepped.iter().position(|&j| j == i).expect("every member stepped");
-            tryf!(self.step_outcome(i, statuses[k])?);
+            tryf!(self.step_outcome(i, statuses[i])?);
         }
         Ok(Ok(()))
     }
